@@ -215,6 +215,11 @@ pub struct NumericsConfig {
     /// Re-sort the particles along a Morton curve every this many steps
     /// (and at the first step), for memory locality; 0 = never.
     pub sort_every_steps: u64,
+    /// Integrate the particles' orientations (unit quaternions). No force
+    /// law and no output reads them (spheres, as in LIGGGHTS'
+    /// `atom_style sphere`), so they are off by default; on costs a sincos
+    /// per particle and step.
+    pub track_orientation: bool,
 }
 
 impl Default for NumericsConfig {
@@ -229,6 +234,7 @@ impl Default for NumericsConfig {
             contact_model: "hertz-mindlin".into(),
             threads: 0,
             sort_every_steps: 20_000,
+            track_orientation: false,
         }
     }
 }

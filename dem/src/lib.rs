@@ -13,6 +13,7 @@ pub mod config;
 pub mod contact;
 pub mod curve;
 pub mod fill;
+pub mod forces;
 pub mod gather;
 pub mod material;
 pub mod neighbour;

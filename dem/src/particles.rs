@@ -2,6 +2,7 @@
 //! indexed by the particle's place in memory. `id` is the particle's
 //! permanent number, kept when particles are re-ordered.
 
+use crate::forces::State;
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -69,6 +70,20 @@ impl Particles {
     pub fn ensure_buffers(&mut self) {
         self.force.resize(self.len(), Vec3::zeros());
         self.torque.resize(self.len(), Vec3::zeros());
+    }
+
+    /// The state the force laws read, beside the force and torque sums.
+    pub fn split_sums(&mut self) -> (State<'_>, &mut [Vec3], &mut [Vec3]) {
+        let state = State {
+            pos: &self.pos,
+            vel: &self.vel,
+            omega: &self.omega,
+            radius: &self.radius,
+            mass: &self.mass,
+            inertia: &self.inertia,
+            material: &self.material,
+        };
+        (state, &mut self.force, &mut self.torque)
     }
 
     /// Total kinetic energy, translation and rotation (J).

@@ -215,6 +215,7 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
         world.add_sphere(*x, *r, 0);
     }
     world.sort_every_steps = c.numerics.sort_every_steps;
+    world.track_orientation = c.numerics.track_orientation;
     let top = fill.height.max(c.test.cylinder_height_m) + d;
     let bottom = world.add_wall(Wall::new(
         WallShape::Plane {

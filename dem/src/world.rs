@@ -9,8 +9,11 @@
 //! 5. integration: leap-frog with gravity and optional local damping;
 //! 6. walls move (prescribed velocity or servo).
 
-use crate::bond::{self, Bond, BondEvent, BondGeometry, BondLaw, BondState};
-use crate::contact::{normal::yade_normal_stiffness, ContactGeometry, ContactModel, PairLaw};
+use crate::bond::{Bond, BondEvent, BondLaw, BondState};
+use crate::contact::{ContactModel, PairLaw};
+use crate::forces::{
+    bond_force, pair_contact, scatter, wall_contact, BondConstants, Laws, WallOutput,
+};
 use crate::gather::{Adjacency, PairOutput};
 use crate::material::{Material, PairMaterial};
 use crate::neighbour::NeighbourList;
@@ -63,17 +66,12 @@ pub struct World {
     /// steps (and at step 0); 0 = never.
     #[serde(default)]
     pub sort_every_steps: u64,
+    /// Integrate orientations (off: they stay as they are; no force law
+    /// reads them).
+    #[serde(default)]
+    pub track_orientation: bool,
     #[serde(skip)]
     scratch: Scratch,
-}
-
-/// What one wall contact adds to its particle.
-#[derive(Debug, Clone, Copy, Default)]
-struct WallOutput {
-    active: bool,
-    force: Vec3,
-    torque: Vec3,
-    stiffness: f64,
 }
 
 /// Buffers of the time loop, rebuilt from the state when needed.
@@ -87,6 +85,7 @@ struct Scratch {
     bond_events: Vec<BondEvent>,
     bond_adj: Adjacency,
     bond_pair: Vec<u32>,
+    bond_constants: Vec<BondConstants>,
     wall_out: Vec<WallOutput>,
     ready: bool,
 }
@@ -108,6 +107,7 @@ impl World {
             pair_state: Vec::new(),
             reference_positions: Vec::new(),
             sort_every_steps: 0,
+            track_orientation: false,
             scratch: Scratch::default(),
         }
     }
@@ -305,6 +305,21 @@ impl World {
         s.bond_events.clear();
         s.bond_events.resize(self.bonds.len(), BondEvent::None);
         s.bond_adj.build(n, self.bonds.iter().map(|b| (b.i, b.j)));
+        s.bond_constants.clear();
+        if let Some(law) = self.bond_law {
+            let laws = Laws {
+                model: self.contact_model,
+                pair_laws: &s.pair_laws,
+                n_materials: self.materials.len(),
+                dt: self.settings.dt,
+            };
+            let (state, _, _) = self.particles.split_sums();
+            s.bond_constants.extend(
+                self.bonds
+                    .iter()
+                    .map(|b| BondConstants::new(&state, &laws, law, b)),
+            );
+        }
     }
 
     /// Replace the bond list (sorted by `(i, j)` here) and its law.
@@ -412,162 +427,102 @@ impl World {
     }
 
     fn contact_forces(&mut self, dt: f64) {
-        let p = &self.particles;
-        let model = self.contact_model;
-        let n_mat = self.materials.len();
-        let laws = &self.scratch.pair_laws;
-        self.scratch
-            .neighbours
-            .pairs
+        let laws = Laws {
+            model: self.contact_model,
+            pair_laws: &self.scratch.pair_laws,
+            n_materials: self.materials.len(),
+            dt,
+        };
+        let (s, force, torque) = self.particles.split_sums();
+        let pairs = &mut self.scratch.neighbours.pairs;
+        if rayon::current_num_threads() == 1 {
+            for pair in pairs.iter_mut() {
+                if let Some(o) = pair_contact(&s, &laws, pair) {
+                    scatter(&o, pair.i as usize, pair.j as usize, force, torque);
+                }
+            }
+            return;
+        }
+        pairs
             .par_iter_mut()
             .zip(self.scratch.pair_out.par_iter_mut())
             .with_min_len(512)
             .for_each(|(pair, out)| {
-                let (i, j) = (pair.i as usize, pair.j as usize);
-                let d = p.pos[j] - p.pos[i];
-                let dist = d.norm();
-                let overlap = p.radius[i] + p.radius[j] - dist;
-                if overlap <= 0.0 || pair.bonded || dist == 0.0 {
-                    // A pair that is not touching holds the default history
-                    // already: write only on separation (saves memory traffic).
-                    if pair.touching {
-                        pair.touching = false;
-                        pair.history = Default::default();
-                    }
-                    out.active = false;
-                    return;
-                }
-                let (mi, mj) = (p.mass[i], p.mass[j]);
-                let (ri, rj) = (p.radius[i], p.radius[j]);
-                let g = ContactGeometry {
-                    normal: d / dist,
-                    overlap,
-                    distance: dist,
-                    r_i: ri,
-                    r_j: rj,
-                    r_eff: ri * rj / (ri + rj),
-                    m_eff: mi * mj / (mi + mj),
-                    rolling_inertia: 1.0
-                        / (1.0 / (p.inertia[i] + mi * ri * ri)
-                            + 1.0 / (p.inertia[j] + mj * rj * rj)),
-                    dv: p.vel[i] - p.vel[j],
-                    omega_i: p.omega[i],
-                    omega_j: p.omega[j],
-                    dt,
-                };
-                let law = &laws[p.material[i] as usize * n_mat + p.material[j] as usize];
-                pair.touching = true;
-                let f = model.interact(&g, law, &mut pair.history);
-                *out = PairOutput {
-                    active: true,
-                    force_i: f.force_i,
-                    torque_i: f.torque_i,
-                    torque_j: f.torque_j,
-                };
+                *out = pair_contact(&s, &laws, pair).unwrap_or_default();
             });
-        let s = &self.scratch;
-        s.pair_adj.gather(
-            &s.pair_out,
-            &mut self.particles.force,
-            &mut self.particles.torque,
-        );
+        self.scratch
+            .pair_adj
+            .gather(&self.scratch.pair_out, force, torque);
     }
-
     fn bond_forces(&mut self, dt: f64) {
         let Some(law) = self.bond_law else { return };
         if self.bonds.is_empty() {
             return;
         }
-        let p = &self.particles;
-        let n_mat = self.materials.len();
-        let laws = &self.scratch.pair_laws;
-        self.bonds
-            .par_iter_mut()
-            .zip(self.scratch.bond_out.par_iter_mut())
-            .zip(self.scratch.bond_events.par_iter_mut())
-            .with_min_len(512)
-            .for_each(|((b, out), event)| {
-                let (i, j) = (b.i as usize, b.j as usize);
-                let d = p.pos[j] - p.pos[i];
-                let dist = d.norm();
-                let (ri, rj) = (p.radius[i], p.radius[j]);
-                let pl = &laws[p.material[i] as usize * n_mat + p.material[j] as usize];
-                let mut g = BondGeometry {
-                    normal: if dist > 0.0 { d / dist } else { Vec3::z() },
-                    overlap: ri + rj - dist,
-                    distance: dist,
-                    r_i: ri,
-                    r_j: rj,
-                    dv: p.vel[i] - p.vel[j],
-                    omega_i: p.omega[i],
-                    omega_j: p.omega[j],
-                    dt,
-                    contact_stiffness: 0.0,
-                    friction: pl.material.sliding_friction,
-                };
-                let (o, e) = match law {
-                    BondLaw::Parallel { sigma_max, tau_max } => {
-                        bond::parallel::apply(b, &g, sigma_max, tau_max)
-                    }
-                    BondLaw::YadeCohesive {
-                        sigma_max,
-                        tau_max,
-                        ks_over_kn,
-                    } => {
-                        let cg = ContactGeometry {
-                            normal: g.normal,
-                            overlap: g.overlap,
-                            distance: dist,
-                            r_i: ri,
-                            r_j: rj,
-                            r_eff: 0.0,
-                            m_eff: 0.0,
-                            rolling_inertia: 0.0,
-                            dv: g.dv,
-                            omega_i: g.omega_i,
-                            omega_j: g.omega_j,
-                            dt,
-                        };
-                        g.contact_stiffness = yade_normal_stiffness(&cg, pl);
-                        bond::yade::apply(b, &g, sigma_max, tau_max, ks_over_kn)
-                    }
-                };
-                *out = o;
-                *event = e;
-            });
-        // Count events; release pairs whose YADE bond ended.
-        for (k, e) in self.scratch.bond_events.iter_mut().enumerate() {
-            match *e {
-                BondEvent::BrokeTension => self.bond_counts.broken_tensile += 1,
-                BondEvent::BrokeShear => self.bond_counts.broken_shear += 1,
+        let Scratch {
+            neighbours,
+            bond_out,
+            bond_events,
+            bond_adj,
+            bond_pair,
+            bond_constants,
+            ..
+        } = &mut self.scratch;
+        let (s, force, torque) = self.particles.split_sums();
+        let counts = &mut self.bond_counts;
+        // Count an event; release the pair of a YADE bond that ended.
+        let mut after = |k: usize, b: &Bond, e: BondEvent| {
+            match e {
+                BondEvent::BrokeTension => counts.broken_tensile += 1,
+                BondEvent::BrokeShear => counts.broken_shear += 1,
                 BondEvent::None => {}
             }
-            *e = BondEvent::None;
-            let b = &self.bonds[k];
             if law.replaces_contact()
                 && matches!(b.state, BondState::BrokenTension | BondState::BrokenShear)
             {
-                let pk = self.scratch.bond_pair[k];
+                let pk = bond_pair[k];
                 if pk != u32::MAX {
-                    let pair = &mut self.scratch.neighbours.pairs[pk as usize];
-                    pair.bonded = false;
+                    neighbours.pairs[pk as usize].bonded = false;
                 }
             }
+        };
+        if rayon::current_num_threads() == 1 {
+            for (k, (b, c)) in self.bonds.iter_mut().zip(bond_constants.iter()).enumerate() {
+                let (o, e) = bond_force(&s, dt, law, c, b);
+                if o.active {
+                    scatter(&o, b.i as usize, b.j as usize, force, torque);
+                }
+                after(k, b, e);
+            }
+            return;
         }
-        let s = &self.scratch;
-        s.bond_adj.gather(
-            &s.bond_out,
-            &mut self.particles.force,
-            &mut self.particles.torque,
-        );
+        self.bonds
+            .par_iter_mut()
+            .zip(bond_out.par_iter_mut())
+            .zip(bond_events.par_iter_mut())
+            .zip(bond_constants.par_iter())
+            .with_min_len(512)
+            .for_each(|(((b, out), event), c)| {
+                (*out, *event) = bond_force(&s, dt, law, c, b);
+            });
+        for (k, b) in self.bonds.iter().enumerate() {
+            after(k, b, bond_events[k]);
+        }
+        bond_adj.gather(bond_out, force, torque);
     }
 
     fn wall_forces(&mut self, dt: f64) {
-        let n_mat = self.materials.len();
-        for (w, wall) in self.walls.iter_mut().enumerate() {
+        let laws = Laws {
+            model: self.contact_model,
+            pair_laws: &self.scratch.pair_laws,
+            n_materials: self.materials.len(),
+            dt,
+        };
+        let (s, force, torque) = self.particles.split_sums();
+        let serial = rayon::current_num_threads() == 1;
+        for (wall, contacts) in self.walls.iter_mut().zip(&mut self.wall_contacts) {
             wall.force = Vec3::zeros();
             wall.stiffness = 0.0;
-            let contacts = &mut self.wall_contacts[w];
             if !wall.active {
                 contacts
                     .iter_mut()
@@ -575,62 +530,35 @@ impl World {
                     .for_each(|c| *c = WallContact::default());
                 continue;
             }
-            let p = &self.particles;
-            let model = self.contact_model;
-            let laws = &self.scratch.pair_laws;
             let wall_now = *wall;
+            // Particles receive their wall force; the wall sums in index order.
+            let mut add = |i: usize, o: &WallOutput| {
+                force[i] += o.force;
+                torque[i] += o.torque;
+                wall.force -= o.force;
+                wall.stiffness += o.stiffness;
+            };
+            if serial {
+                for (i, c) in contacts.iter_mut().enumerate() {
+                    if let Some(o) = wall_contact(&s, &laws, &wall_now, i, c) {
+                        add(i, &o);
+                    }
+                }
+                continue;
+            }
             let out = &mut self.scratch.wall_out;
-            out.resize(p.len(), WallOutput::default());
+            out.resize(s.pos.len(), WallOutput::default());
             contacts
                 .par_iter_mut()
                 .zip(out.par_iter_mut())
                 .enumerate()
                 .with_min_len(512)
                 .for_each(|(i, (c, o))| {
-                    let (overlap, normal) = match wall_now.contact(&p.pos[i], p.radius[i]) {
-                        Some((d, n)) if d > 0.0 => (d, n),
-                        _ => {
-                            if c.touching {
-                                *c = WallContact::default();
-                            }
-                            if o.active {
-                                o.active = false;
-                            }
-                            return;
-                        }
-                    };
-                    let (m, r) = (p.mass[i], p.radius[i]);
-                    let g = ContactGeometry {
-                        normal,
-                        overlap,
-                        distance: r - overlap,
-                        r_i: r,
-                        r_j: f64::INFINITY,
-                        r_eff: r,
-                        m_eff: m,
-                        rolling_inertia: p.inertia[i] + m * r * r,
-                        dv: p.vel[i] - wall_now.velocity,
-                        omega_i: p.omega[i],
-                        omega_j: Vec3::zeros(),
-                        dt,
-                    };
-                    let law = &laws[p.material[i] as usize * n_mat + wall_now.material as usize];
-                    c.touching = true;
-                    let f = model.interact(&g, law, &mut c.history);
-                    *o = WallOutput {
-                        active: true,
-                        force: f.force_i,
-                        torque: f.torque_i,
-                        stiffness: f.normal_stiffness,
-                    };
+                    *o = wall_contact(&s, &laws, &wall_now, i, c).unwrap_or_default();
                 });
-            // Particles receive their wall force; the wall sums in index order.
             for (i, o) in out.iter().enumerate() {
                 if o.active {
-                    self.particles.force[i] += o.force;
-                    self.particles.torque[i] += o.torque;
-                    wall.force -= o.force;
-                    wall.stiffness += o.stiffness;
+                    add(i, o);
                 }
             }
         }
@@ -639,6 +567,7 @@ impl World {
     fn integrate(&mut self, dt: f64) {
         let alpha = self.settings.local_damping;
         let g = self.settings.gravity;
+        let track_orientation = self.track_orientation;
         let p = &mut self.particles;
         let damp = |a: &mut Vec3, v: &Vec3| {
             if alpha > 0.0 {
@@ -679,6 +608,9 @@ impl World {
                 let mut alpha_r = t / *inertia;
                 damp(&mut alpha_r, w);
                 *w += alpha_r * dt;
+                if !track_orientation {
+                    return;
+                }
                 let angle = w.norm() * dt;
                 if angle > 0.0 {
                     let axis = nalgebra::Unit::new_unchecked(*w / w.norm());

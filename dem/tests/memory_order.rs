@@ -86,3 +86,88 @@ fn one_and_two_threads_give_bit_identical_results() {
     assert_eq!(one.particles.omega, two.particles.omega);
     assert_eq!(one.bonds, two.bonds);
 }
+
+/// The YADE-comparable laws (one spring for contact and bond, pairs
+/// released when their bond ends), with a stretching motion that breaks
+/// bonds: one and two threads agree bit for bit.
+#[test]
+fn one_and_two_threads_agree_under_the_yade_law_with_breaking_bonds() {
+    use hygrobond_dem::bond::BondLaw;
+    use hygrobond_dem::contact::{NormalLaw, RollingLaw, TangentialLaw};
+    let mut start = bonded_world();
+    start.contact_model = ContactModel {
+        normal: NormalLaw::YadeLinear,
+        tangential: TangentialLaw::YadeIncremental { ks_over_kn: 0.4 },
+        rolling: RollingLaw::None,
+    };
+    start.clear_contact_histories();
+    let bonds = start.bonds.clone();
+    start.set_bonds(
+        bonds,
+        BondLaw::YadeCohesive {
+            sigma_max: 2e3,
+            tau_max: 2e3,
+            ks_over_kn: 0.4,
+        },
+    );
+    // Stretch the packing sideways: bonds break in tension and shear.
+    let centre =
+        start.particles.pos.iter().sum::<hygrobond_dem::Vec3>() / start.particles.len() as f64;
+    for (v, x) in start.particles.vel.iter_mut().zip(&start.particles.pos) {
+        let r = x - centre;
+        *v += hygrobond_dem::Vec3::new(0.5 * r.x, 0.5 * r.y, 0.0);
+    }
+    let run = |threads: usize| {
+        let mut w = start.clone();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            for _ in 0..300 {
+                w.step();
+            }
+        });
+        w
+    };
+    let (one, two) = (run(1), run(2));
+    let broken = one.bond_counts.broken_tensile + one.bond_counts.broken_shear;
+    assert!(broken > 10, "only {broken} bonds broke");
+    assert_eq!(one.bond_counts, two.bond_counts);
+    assert_eq!(one.particles.pos, two.particles.pos);
+    assert_eq!(one.particles.vel, two.particles.vel);
+    assert_eq!(one.particles.omega, two.particles.omega);
+    assert_eq!(one.bonds, two.bonds);
+}
+
+/// Orientations are integrated only on request, and nothing else depends
+/// on them: the motion is bit-identical with and without them.
+#[test]
+fn tracking_orientations_does_not_change_the_motion() {
+    let start = bonded_world();
+    let run = |track: bool| {
+        let mut w = start.clone();
+        w.track_orientation = track;
+        for _ in 0..200 {
+            w.step();
+        }
+        w
+    };
+    let (off, on) = (run(false), run(true));
+    assert_eq!(off.particles.pos, on.particles.pos);
+    assert_eq!(off.particles.vel, on.particles.vel);
+    assert_eq!(off.particles.omega, on.particles.omega);
+    assert_eq!(off.bonds, on.bonds);
+    assert_eq!(off.particles.orientation, start.particles.orientation);
+    let turned = on
+        .particles
+        .orientation
+        .iter()
+        .zip(&start.particles.orientation)
+        .filter(|(a, b)| a.angle_to(b) > 1e-9)
+        .count();
+    assert!(
+        turned > on.particles.len() / 2,
+        "only {turned} particles turned"
+    );
+}

@@ -27,6 +27,7 @@ pub fn stresses(b: &Bond) -> (f64, f64) {
 }
 
 /// Advance one intact bond by one step and return its forces on `i`, `j`.
+#[inline(always)]
 pub fn apply(
     b: &mut Bond,
     g: &BondGeometry,

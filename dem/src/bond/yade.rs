@@ -18,6 +18,7 @@ use crate::contact::ContactGeometry;
 use crate::gather::PairOutput;
 
 /// Advance one YADE-comparable bond by one step.
+#[inline(always)]
 pub fn apply(
     b: &mut Bond,
     g: &BondGeometry,

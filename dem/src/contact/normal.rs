@@ -70,6 +70,7 @@ impl NormalLaw {
 /// by default), so `k_n = 2 E_a E_b r/(E_a + E_b)`, `E r` for equal moduli.
 /// (YADE's facets set `radius1 = 2 r` instead, `4/3 E r`; the comparison
 /// script gives its facet cylinder a modulus that restores ours.)
+#[inline(always)]
 pub fn yade_normal_stiffness(g: &ContactGeometry, law: &PairLaw) -> f64 {
     let (ea, eb) = (law.material.youngs_a, law.material.youngs_b);
     let ra = g.r_i;

@@ -34,6 +34,7 @@ pub enum TangentialLaw {
 }
 
 /// `v` projected onto the plane normal to `n`, rescaled to `v`'s length.
+#[inline(always)]
 pub fn rotate_onto_plane(v: Vec3, n: &Vec3) -> Vec3 {
     let len = v.norm();
     if len == 0.0 {
@@ -103,6 +104,7 @@ impl TangentialLaw {
 /// and 5): the stored shear force on `j`, rotated by the change of normal
 /// (`Fs -= Fs x (n_old x n)`) and by the mean spin about the old normal,
 /// plus `-ks shearInc`. Returns the trial force before any cap.
+#[inline(always)]
 pub fn yade_shear_trial(g: &ContactGeometry, ks: f64, fs_prev: Vec3, n_prev: Vec3) -> Vec3 {
     let n = g.normal;
     let mut fs = fs_prev;
@@ -143,6 +145,7 @@ fn yade_shear(
 /// too (`noRatch = True`), so `alpha = 2 r/(2 r - u_n)`; the wall does not
 /// spin. (YADE's facets, `Ig2_Facet_Sphere_ScGeom`, skip the correction:
 /// our cylinder differs from YADE's facet cylinder by `u_n/2r`, about 1e-4.)
+#[inline(always)]
 pub fn yade_relative_velocity(g: &ContactGeometry) -> Vec3 {
     let n = g.normal;
     let dv21 = -g.dv;
