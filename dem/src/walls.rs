@@ -74,6 +74,7 @@ impl Wall {
 
     /// Overlap (m) and unit normal from the particle towards the wall, for a
     /// sphere at `x` of radius `r`; `None` if they cannot touch.
+    #[inline(always)]
     pub fn contact(&self, x: &Vec3, r: f64) -> Option<(f64, Vec3)> {
         match self.shape {
             WallShape::Plane { point, normal } => {

@@ -50,11 +50,13 @@ pub struct ContactGeometry {
 impl ContactGeometry {
     /// Lever arms from the centres to the contact point (m), the point
     /// midway through the overlap.
+    #[inline(always)]
     pub fn levers(&self) -> (f64, f64) {
         (self.r_i - 0.5 * self.overlap, self.r_j - 0.5 * self.overlap)
     }
 
     /// Velocity of `i`'s material point at the contact relative to `j`'s (m/s).
+    #[inline(always)]
     pub fn contact_velocity(&self) -> Vec3 {
         let (a_i, a_j) = self.levers();
         let spin = if self.r_j.is_finite() {
@@ -142,6 +144,7 @@ impl ContactModel {
     }
 
     /// Evaluate the three parts for a contact with `g.overlap > 0`.
+    #[inline(always)]
     pub fn interact(
         &self,
         g: &ContactGeometry,

@@ -25,6 +25,7 @@ pub enum NormalLaw {
 }
 
 impl NormalLaw {
+    #[inline(always)]
     pub fn force(&self, g: &ContactGeometry, law: &PairLaw) -> NormalForce {
         let d = g.overlap.max(0.0);
         let rate = g.dv.dot(&g.normal); // d(delta)/dt, > 0 approaching

@@ -21,6 +21,7 @@ pub enum RollingLaw {
 
 impl RollingLaw {
     /// Rolling torque on `i` (N m); `j` receives the opposite.
+    #[inline(always)]
     pub fn torque(
         &self,
         g: &ContactGeometry,

@@ -51,6 +51,7 @@ pub fn rotate_onto_plane(v: Vec3, n: &Vec3) -> Vec3 {
 
 impl TangentialLaw {
     /// Tangential force on `i` (N).
+    #[inline(always)]
     pub fn force(
         &self,
         g: &ContactGeometry,
@@ -120,6 +121,7 @@ pub fn yade_shear_trial(g: &ContactGeometry, ks: f64, fs_prev: Vec3, n_prev: Vec
 
 /// The YADE contact (no adhesion): trial shear capped at
 /// `max(0, F_n tan(phi))`. Returns the force on `i` (`-Fs`).
+#[inline(always)]
 fn yade_shear(
     g: &ContactGeometry,
     ks: f64,
