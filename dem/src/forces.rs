@@ -7,7 +7,9 @@
 //! list order), so they give bit-identical sums.
 
 use crate::bond::{self, Bond, BondEvent, BondGeometry, BondLaw};
-use crate::contact::{normal::yade_normal_stiffness, ContactGeometry, ContactModel, PairLaw};
+use crate::contact::{
+    normal::yade_normal_stiffness, ContactGeometry, ContactHistory, ContactModel, PairLaw,
+};
 use crate::gather::PairOutput;
 use crate::neighbour::Pair;
 use crate::particles::Vec3;
@@ -50,14 +52,19 @@ const SEPARATION_MARGIN: f64 = 1e-12;
 /// The contact force of a candidate pair, `None` if it does not touch (or
 /// its bond replaces the contact); keeps the pair's history and flag.
 #[inline(always)]
-pub fn pair_contact(s: &State, laws: &Laws, pair: &mut Pair) -> Option<PairOutput> {
+pub fn pair_contact(
+    s: &State,
+    laws: &Laws,
+    pair: &mut Pair,
+    history: &mut ContactHistory,
+) -> Option<PairOutput> {
     let (i, j) = (pair.i as usize, pair.j as usize);
-    let separate = |pair: &mut Pair| {
+    let mut separate = |pair: &mut Pair| {
         // A pair that is not touching holds the default history already:
         // write only on separation (saves memory traffic).
         if pair.touching {
             pair.touching = false;
-            pair.history = Default::default();
+            *history = Default::default();
         }
         None
     };
@@ -94,7 +101,7 @@ pub fn pair_contact(s: &State, laws: &Laws, pair: &mut Pair) -> Option<PairOutpu
     };
     let law = laws.pair(s.material[i], s.material[j]);
     pair.touching = true;
-    let f = laws.model.interact(&g, law, &mut pair.history);
+    let f = laws.model.interact(&g, law, history);
     Some(PairOutput {
         active: true,
         force_i: f.force_i,

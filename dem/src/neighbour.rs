@@ -4,13 +4,15 @@
 //! the number of particles; all buffers are reused, so once warmed up a
 //! rebuild allocates nothing.
 //!
-//! The list is sorted by `(i, j)`, `i < j`. Contact histories live beside it
-//! and are carried over to the new list by a merge on `(i, j)`.
+//! The list is sorted by `(i, j)`, `i < j`. Contact histories live beside it,
+//! in their own array (`histories[k]` is pair `k`'s), so that the force loop
+//! reads 12 bytes for a candidate that does not touch; they are carried over
+//! to the new list by a merge on `(i, j)`.
 
 use crate::contact::ContactHistory;
 use crate::particles::Vec3;
 
-/// A candidate pair and its contact history.
+/// A candidate pair (its contact history is `NeighbourList::histories`).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Pair {
     pub i: u32,
@@ -20,7 +22,6 @@ pub struct Pair {
     /// True if the pair carries a bond that replaces the contact law
     /// (set by the world, see [`crate::bond::BondLaw::replaces_contact`]).
     pub bonded: bool,
-    pub history: ContactHistory,
 }
 
 /// The Verlet list and the cell grid that builds it.
@@ -28,11 +29,14 @@ pub struct Pair {
 pub struct NeighbourList {
     pub skin: f64,
     pub pairs: Vec<Pair>,
+    /// Contact history of each pair, in the order of `pairs`.
+    pub histories: Vec<ContactHistory>,
     /// Positions at the last build.
     pub reference: Vec<Vec3>,
     /// Number of builds so far.
     pub builds: u64,
     old_pairs: Vec<Pair>,
+    old_histories: Vec<ContactHistory>,
     cell_start: Vec<u32>,
     cell_items: Vec<u32>,
     cell_of: Vec<u32>,
@@ -62,7 +66,9 @@ impl NeighbourList {
     pub fn rebuild(&mut self, pos: &[Vec3], radius: &[f64]) {
         let n = pos.len();
         std::mem::swap(&mut self.pairs, &mut self.old_pairs);
+        std::mem::swap(&mut self.histories, &mut self.old_histories);
         self.pairs.clear();
+        self.histories.clear();
         self.reference.clear();
         self.reference.extend_from_slice(pos);
         self.builds += 1;
@@ -144,8 +150,10 @@ impl NeighbourList {
             }
         }
         // Carry histories: both lists are sorted by (i, j).
+        self.histories
+            .resize(self.pairs.len(), ContactHistory::default());
         let mut k = 0;
-        for p in self.pairs.iter_mut() {
+        for (p, h) in self.pairs.iter_mut().zip(self.histories.iter_mut()) {
             while k < self.old_pairs.len()
                 && (self.old_pairs[k].i, self.old_pairs[k].j) < (p.i, p.j)
             {
@@ -154,7 +162,7 @@ impl NeighbourList {
             if k < self.old_pairs.len() && (self.old_pairs[k].i, self.old_pairs[k].j) == (p.i, p.j)
             {
                 p.touching = self.old_pairs[k].touching;
-                p.history = self.old_pairs[k].history;
+                *h = self.old_histories[k];
             }
         }
     }
@@ -163,7 +171,7 @@ impl NeighbourList {
     /// new index of old particle `k`) and re-sort, keeping histories. The
     /// next step rebuilds the list.
     pub fn permute(&mut self, new_of_old: &[usize]) {
-        for p in self.pairs.iter_mut() {
+        for (p, h) in self.pairs.iter_mut().zip(self.histories.iter_mut()) {
             let (a, b) = (
                 new_of_old[p.i as usize] as u32,
                 new_of_old[p.j as usize] as u32,
@@ -175,12 +183,25 @@ impl NeighbourList {
                 // Swap roles: the history is stated for i, so flip it.
                 p.i = b;
                 p.j = a;
-                p.history.tangential = -p.history.tangential;
-                p.history.rolling = -p.history.rolling;
-                p.history.normal = -p.history.normal;
+                h.tangential = -h.tangential;
+                h.rolling = -h.rolling;
+                h.normal = -h.normal;
             }
         }
-        self.pairs.sort_unstable_by_key(|p| (p.i, p.j));
+        // Sort pairs and histories together (the scratch arrays hold the copy).
+        self.old_pairs.clear();
+        self.old_pairs.extend_from_slice(&self.pairs);
+        self.old_histories.clear();
+        self.old_histories.extend_from_slice(&self.histories);
+        self.cell_items.clear();
+        self.cell_items.extend(0..self.pairs.len() as u32);
+        let old = &self.old_pairs;
+        self.cell_items
+            .sort_unstable_by_key(|&k| (old[k as usize].i, old[k as usize].j));
+        for (slot, &k) in self.cell_items.iter().enumerate() {
+            self.pairs[slot] = self.old_pairs[k as usize];
+            self.histories[slot] = self.old_histories[k as usize];
+        }
         self.reference.clear(); // forces a rebuild
     }
 }

@@ -2,11 +2,13 @@
 //!
 //! 1. neighbour search: rebuild the Verlet list if a particle moved more
 //!    than half the skin;
-//! 2. contact forces: each candidate pair on its own (in parallel), then a
-//!    deterministic per-particle gather;
-//! 3. bond forces: each bond on its own, then the same gather;
+//! 2. contact forces: each candidate pair on its own ([`crate::forces`]),
+//!    summed per particle in a fixed order (in parallel: per-pair outputs,
+//!    then the gather; on one thread: added at once, in the same order);
+//! 3. bond forces: each bond on its own, summed the same way;
 //! 4. wall forces, per particle;
-//! 5. integration: leap-frog with gravity and optional local damping;
+//! 5. integration: leap-frog with gravity and optional local damping
+//!    (orientations only if tracked);
 //! 6. walls move (prescribed velocity or servo).
 
 use crate::bond::{Bond, BondEvent, BondLaw, BondState};
@@ -245,7 +247,7 @@ impl World {
             // Restore the list exactly as it was built.
             nl.rebuild(&self.reference_positions, &self.particles.radius);
             let mut k = 0;
-            for p in nl.pairs.iter_mut() {
+            for (p, h) in nl.pairs.iter_mut().zip(nl.histories.iter_mut()) {
                 while k < self.pair_state.len()
                     && (self.pair_state[k].0, self.pair_state[k].1) < (p.i, p.j)
                 {
@@ -255,7 +257,7 @@ impl World {
                     && (self.pair_state[k].0, self.pair_state[k].1) == (p.i, p.j)
                 {
                     p.touching = self.pair_state[k].2;
-                    p.history = self.pair_state[k].3;
+                    *h = self.pair_state[k].3;
                 }
             }
         } else {
@@ -341,7 +343,8 @@ impl World {
         self.pair_state = nl
             .pairs
             .iter()
-            .map(|p| (p.i, p.j, p.touching, p.history))
+            .zip(&nl.histories)
+            .map(|(p, h)| (p.i, p.j, p.touching, *h))
             .collect();
         self.reference_positions = nl.reference.clone();
     }
@@ -353,8 +356,8 @@ impl World {
         for s in &mut self.pair_state {
             s.3 = Default::default();
         }
-        for p in &mut self.scratch.neighbours.pairs {
-            p.history = Default::default();
+        for h in &mut self.scratch.neighbours.histories {
+            *h = Default::default();
         }
         for w in &mut self.wall_contacts {
             w.iter_mut().for_each(|c| c.history = Default::default());
@@ -434,10 +437,11 @@ impl World {
             dt,
         };
         let (s, force, torque) = self.particles.split_sums();
-        let pairs = &mut self.scratch.neighbours.pairs;
+        let nl = &mut self.scratch.neighbours;
+        let (pairs, histories) = (&mut nl.pairs, &mut nl.histories);
         if rayon::current_num_threads() == 1 {
-            for pair in pairs.iter_mut() {
-                if let Some(o) = pair_contact(&s, &laws, pair) {
+            for (pair, h) in pairs.iter_mut().zip(histories.iter_mut()) {
+                if let Some(o) = pair_contact(&s, &laws, pair, h) {
                     scatter(&o, pair.i as usize, pair.j as usize, force, torque);
                 }
             }
@@ -445,10 +449,15 @@ impl World {
         }
         pairs
             .par_iter_mut()
+            .zip(histories.par_iter_mut())
             .zip(self.scratch.pair_out.par_iter_mut())
             .with_min_len(512)
-            .for_each(|(pair, out)| {
-                *out = pair_contact(&s, &laws, pair).unwrap_or_default();
+            .for_each(|((pair, h), out)| {
+                // Most candidates do not touch: clear only the flag.
+                match pair_contact(&s, &laws, pair, h) {
+                    Some(o) => *out = o,
+                    None => out.active = false,
+                }
             });
         self.scratch
             .pair_adj
@@ -554,7 +563,10 @@ impl World {
                 .enumerate()
                 .with_min_len(512)
                 .for_each(|(i, (c, o))| {
-                    *o = wall_contact(&s, &laws, &wall_now, i, c).unwrap_or_default();
+                    match wall_contact(&s, &laws, &wall_now, i, c) {
+                        Some(w) => *o = w,
+                        None => o.active = false,
+                    }
                 });
             for (i, o) in out.iter().enumerate() {
                 if o.active {
