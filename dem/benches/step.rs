@@ -55,6 +55,9 @@ fn world(block: &Block, n: usize, bonds: bool) -> World {
         .unwrap_or(1);
     let ny = tiles / nx;
     let mut w = tiled_world(block, nx, ny, urea(), ContactModel::hertz_mindlin());
+    // Measure the parallel passes at every N (the engine's default runs
+    // fewer than 5000 particles on one thread).
+    w.parallel_min_particles = 0;
     if bonds {
         let c = Config::default();
         bond_with_defaults(&mut w, 0.42, c.bond.sigma_max_pa, c.bond.tau_max_pa);

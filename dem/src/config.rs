@@ -220,6 +220,10 @@ pub struct NumericsConfig {
     /// `atom_style sphere`), so they are off by default; on costs a sincos
     /// per particle and step.
     pub track_orientation: bool,
+    /// Below this many particles a step runs on one thread whatever
+    /// `threads` says (two threads lose against one at 1e3 spheres and gain
+    /// at 1e4 on the development machine); results are the same either way.
+    pub parallel_min_particles: usize,
 }
 
 impl Default for NumericsConfig {
@@ -235,6 +239,7 @@ impl Default for NumericsConfig {
             threads: 0,
             sort_every_steps: 20_000,
             track_orientation: false,
+            parallel_min_particles: crate::world::DEFAULT_PARALLEL_MIN_PARTICLES,
         }
     }
 }

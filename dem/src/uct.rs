@@ -216,6 +216,7 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     }
     world.sort_every_steps = c.numerics.sort_every_steps;
     world.track_orientation = c.numerics.track_orientation;
+    world.parallel_min_particles = c.numerics.parallel_min_particles;
     let top = fill.height.max(c.test.cylinder_height_m) + d;
     let bottom = world.add_wall(Wall::new(
         WallShape::Plane {
@@ -484,6 +485,9 @@ pub fn crush_from(
     let cp_settled = cp.settled;
     let struck_off = cp.struck_off;
     let mut world = cp.world;
+    // How to run, not what: from the configuration of this run.
+    world.track_orientation = c.numerics.track_orientation;
+    world.parallel_min_particles = c.numerics.parallel_min_particles;
     let model = contact_model(c);
     if world.contact_model != model {
         // A checkpoint continued with another contact model: its histories

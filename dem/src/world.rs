@@ -24,6 +24,15 @@ use crate::walls::{Wall, WallContact};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+/// Default of [`World::parallel_min_particles`]: on the development machine
+/// (README, Performance) two threads lose against one at 1e3 particles and
+/// gain at 1e4.
+pub const DEFAULT_PARALLEL_MIN_PARTICLES: usize = 5_000;
+
+fn default_parallel_min_particles() -> usize {
+    DEFAULT_PARALLEL_MIN_PARTICLES
+}
+
 /// Simulation settings that are not per particle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Settings {
@@ -72,6 +81,10 @@ pub struct World {
     /// reads them).
     #[serde(default)]
     pub track_orientation: bool,
+    /// Below this many particles the step runs on the calling thread
+    /// whatever the pool (threads cost more than they bring there).
+    #[serde(default = "default_parallel_min_particles")]
+    pub parallel_min_particles: usize,
     #[serde(skip)]
     scratch: Scratch,
 }
@@ -110,6 +123,7 @@ impl World {
             reference_positions: Vec::new(),
             sort_every_steps: 0,
             track_orientation: false,
+            parallel_min_particles: DEFAULT_PARALLEL_MIN_PARTICLES,
             scratch: Scratch::default(),
         }
     }
@@ -429,7 +443,13 @@ impl World {
         self.steps += 1;
     }
 
+    /// True if this step runs on the calling thread alone.
+    fn serial(&self) -> bool {
+        rayon::current_num_threads() == 1 || self.particles.len() < self.parallel_min_particles
+    }
+
     fn contact_forces(&mut self, dt: f64) {
+        let serial = self.serial();
         let laws = Laws {
             model: self.contact_model,
             pair_laws: &self.scratch.pair_laws,
@@ -439,7 +459,7 @@ impl World {
         let (s, force, torque) = self.particles.split_sums();
         let nl = &mut self.scratch.neighbours;
         let (pairs, histories) = (&mut nl.pairs, &mut nl.histories);
-        if rayon::current_num_threads() == 1 {
+        if serial {
             for (pair, h) in pairs.iter_mut().zip(histories.iter_mut()) {
                 if let Some(o) = pair_contact(&s, &laws, pair, h) {
                     scatter(&o, pair.i as usize, pair.j as usize, force, torque);
@@ -468,6 +488,7 @@ impl World {
         if self.bonds.is_empty() {
             return;
         }
+        let serial = self.serial();
         let Scratch {
             neighbours,
             bond_out,
@@ -495,7 +516,7 @@ impl World {
                 }
             }
         };
-        if rayon::current_num_threads() == 1 {
+        if serial {
             for (k, (b, c)) in self.bonds.iter_mut().zip(bond_constants.iter()).enumerate() {
                 let (o, e) = bond_force(&s, dt, law, c, b);
                 if o.active {
@@ -521,6 +542,7 @@ impl World {
     }
 
     fn wall_forces(&mut self, dt: f64) {
+        let serial = self.serial();
         let laws = Laws {
             model: self.contact_model,
             pair_laws: &self.scratch.pair_laws,
@@ -528,7 +550,6 @@ impl World {
             dt,
         };
         let (s, force, torque) = self.particles.split_sums();
-        let serial = rayon::current_num_threads() == 1;
         for (wall, contacts) in self.walls.iter_mut().zip(&mut self.wall_contacts) {
             wall.force = Vec3::zeros();
             wall.stiffness = 0.0;
@@ -562,12 +583,12 @@ impl World {
                 .zip(out.par_iter_mut())
                 .enumerate()
                 .with_min_len(512)
-                .for_each(|(i, (c, o))| {
-                    match wall_contact(&s, &laws, &wall_now, i, c) {
+                .for_each(
+                    |(i, (c, o))| match wall_contact(&s, &laws, &wall_now, i, c) {
                         Some(w) => *o = w,
                         None => o.active = false,
-                    }
-                });
+                    },
+                );
             for (i, o) in out.iter().enumerate() {
                 if o.active {
                     add(i, o);
@@ -577,6 +598,7 @@ impl World {
     }
 
     fn integrate(&mut self, dt: f64) {
+        let serial = self.serial();
         let alpha = self.settings.local_damping;
         let g = self.settings.gravity;
         let track_orientation = self.track_orientation;
@@ -597,6 +619,53 @@ impl World {
                 }
             }
         };
+        // One particle's leap-frog step.
+        let advance = |x: &mut Vec3,
+                       v: &mut Vec3,
+                       w: &mut Vec3,
+                       q: &mut nalgebra::UnitQuaternion<f64>,
+                       f: &Vec3,
+                       t: &Vec3,
+                       m: f64,
+                       inertia: f64,
+                       kinematic: bool| {
+            if kinematic {
+                *x += *v * dt;
+                return;
+            }
+            let mut a = f / m + g;
+            damp(&mut a, v);
+            *v += a * dt;
+            *x += *v * dt;
+            let mut alpha_r = t / inertia;
+            damp(&mut alpha_r, w);
+            *w += alpha_r * dt;
+            if !track_orientation {
+                return;
+            }
+            let angle = w.norm() * dt;
+            if angle > 0.0 {
+                let axis = nalgebra::Unit::new_unchecked(*w / w.norm());
+                *q = nalgebra::UnitQuaternion::from_axis_angle(&axis, angle) * *q;
+                q.renormalize();
+            }
+        };
+        if serial {
+            for k in 0..p.pos.len() {
+                advance(
+                    &mut p.pos[k],
+                    &mut p.vel[k],
+                    &mut p.omega[k],
+                    &mut p.orientation[k],
+                    &p.force[k],
+                    &p.torque[k],
+                    p.mass[k],
+                    p.inertia[k],
+                    p.kinematic[k],
+                );
+            }
+            return;
+        }
         p.pos
             .par_iter_mut()
             .zip(p.vel.par_iter_mut())
@@ -609,26 +678,7 @@ impl World {
             .zip(p.kinematic.par_iter())
             .with_min_len(1024)
             .for_each(|((((((((x, v), w), q), f), t), m), inertia), &kinematic)| {
-                if kinematic {
-                    *x += *v * dt;
-                    return;
-                }
-                let mut a = f / *m + g;
-                damp(&mut a, v);
-                *v += a * dt;
-                *x += *v * dt;
-                let mut alpha_r = t / *inertia;
-                damp(&mut alpha_r, w);
-                *w += alpha_r * dt;
-                if !track_orientation {
-                    return;
-                }
-                let angle = w.norm() * dt;
-                if angle > 0.0 {
-                    let axis = nalgebra::Unit::new_unchecked(*w / w.norm());
-                    *q = nalgebra::UnitQuaternion::from_axis_angle(&axis, angle) * *q;
-                    q.renormalize();
-                }
+                advance(x, v, w, q, f, t, *m, *inertia, kinematic)
             });
     }
 }

@@ -69,6 +69,7 @@ fn one_and_two_threads_give_bit_identical_results() {
     let run = |threads: usize| {
         let mut w = start.clone();
         w.sort_every_steps = 100;
+        w.parallel_min_particles = 0; // the parallel passes even for 1000 spheres
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
@@ -119,6 +120,7 @@ fn one_and_two_threads_agree_under_the_yade_law_with_breaking_bonds() {
     }
     let run = |threads: usize| {
         let mut w = start.clone();
+        w.parallel_min_particles = 0;
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()

@@ -52,6 +52,7 @@ fn the_time_loop_does_not_allocate_once_warmed_up() {
         0,
     ));
     w.sort_every_steps = 0;
+    w.parallel_min_particles = 0; // two threads take the parallel passes
     let start = w;
     for threads in [1, 2] {
         let mut w = start.clone();

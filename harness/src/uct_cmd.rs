@@ -127,8 +127,9 @@ impl Drop for Outputs {
 
 /// The configuration of a run from a checkpoint: the packing's sections
 /// (particles, walls, fill and geometry, time step) come from the
-/// checkpoint; moisture, bond, output, the crushing keys and the contact
-/// model from `c`, and its time step if it sets one.
+/// checkpoint; moisture, bond, output, the crushing keys, the contact
+/// model and how to run (threads, orientations) from `c`, and its time step
+/// if it sets one.
 pub fn merge_with_checkpoint(c: &Config, cp: &Checkpoint) -> Config {
     let mut m = cp.config.clone();
     m.moisture = c.moisture;
@@ -139,6 +140,8 @@ pub fn merge_with_checkpoint(c: &Config, cp: &Checkpoint) -> Config {
     m.test.stop_below_peak_fraction = c.test.stop_below_peak_fraction;
     m.numerics.local_damping_crush = c.numerics.local_damping_crush;
     m.numerics.threads = c.numerics.threads;
+    m.numerics.track_orientation = c.numerics.track_orientation;
+    m.numerics.parallel_min_particles = c.numerics.parallel_min_particles;
     // The YADE-comparable crush: its contact model and, if given, its time step.
     m.numerics.contact_model = c.numerics.contact_model.clone();
     if c.numerics.time_step_s > 0.0 {
