@@ -53,7 +53,7 @@ fn main() {
             let pts: Vec<(f64, f64)> = runs
                 .iter()
                 .filter(|r| r.1 == threads)
-                .map(|r| (r.0 as f64, r.0 as f64 / (r.2 * 1e-9)))
+                .map(|r| (r.0 as f64, r.0 as f64 / (r.2 * 1e-9) / 1e6))
                 .collect();
             if !pts.is_empty() {
                 series.push(Series::new(
@@ -96,7 +96,7 @@ fn main() {
         &root.join("docs/img/perf_scaling.png"),
         "DEM loop throughput, settled packing of 6 mm spheres",
         "particles N",
-        "particle-steps per second",
+        "million particle-steps per second",
         &series,
         &opts,
     ) {

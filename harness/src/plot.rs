@@ -283,6 +283,27 @@ pub fn xy_chart_with(
     Ok(())
 }
 
+/// A short axis label: `0`, `250`, `0.05`, `1e6`, `2.5e-4`.
+pub fn tick_label(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        return "0".into();
+    }
+    let trim = |t: String| {
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    };
+    if !(1e-3..1e4).contains(&a) {
+        let t = format!("{v:.3e}");
+        let (m, e) = t.split_once('e').unwrap_or((&t, "0"));
+        return format!("{}e{e}", trim(m.to_string()));
+    }
+    trim(format!("{v:.4}"))
+}
+
 type DrawResult =
     Result<(), DrawingAreaErrorKind<<BitMapBackend<'static> as DrawingBackend>::ErrorType>>;
 
@@ -306,6 +327,8 @@ where
         .configure_mesh()
         .x_desc(x_label)
         .y_desc(y_label)
+        .x_label_formatter(&|v| tick_label(*v))
+        .y_label_formatter(&|v| tick_label(*v))
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
         .light_line_style(RGBColor(235, 235, 235))
@@ -368,6 +391,23 @@ mod tests {
     fn embedded_font_parses() {
         // The font must be a valid TTF, else all text is silently missing.
         assert!(plotters::style::register_font("test-font", FontStyle::Normal, FONT).is_ok());
+    }
+
+    #[test]
+    fn tick_labels_are_short() {
+        for (v, t) in [
+            (0.0, "0"),
+            (1000.0, "1000"),
+            (10_000.0, "1e4"),
+            (1e6, "1e6"),
+            (7_000_000.0, "7e6"),
+            (2.5e-4, "2.5e-4"),
+            (0.05, "0.05"),
+            (-12.5, "-12.5"),
+            (84.70001, "84.7"),
+        ] {
+            assert_eq!(tick_label(v), t, "{v}");
+        }
     }
 
     #[test]
