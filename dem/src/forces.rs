@@ -37,7 +37,16 @@ pub struct Laws<'a> {
     pub dt: f64,
 }
 
-impl Laws<'_> {
+impl<'a> Laws<'a> {
+    pub fn new(model: ContactModel, pair_laws: &'a [PairLaw], n_materials: usize, dt: f64) -> Self {
+        Self {
+            model,
+            pair_laws,
+            n_materials,
+            dt,
+        }
+    }
+
     #[inline(always)]
     fn pair(&self, a: u16, b: u16) -> &PairLaw {
         &self.pair_laws[a as usize * self.n_materials + b as usize]

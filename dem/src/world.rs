@@ -323,12 +323,12 @@ impl World {
         s.bond_adj.build(n, self.bonds.iter().map(|b| (b.i, b.j)));
         s.bond_constants.clear();
         if let Some(law) = self.bond_law {
-            let laws = Laws {
-                model: self.contact_model,
-                pair_laws: &s.pair_laws,
-                n_materials: self.materials.len(),
-                dt: self.settings.dt,
-            };
+            let laws = Laws::new(
+                self.contact_model,
+                &s.pair_laws,
+                self.materials.len(),
+                self.settings.dt,
+            );
             let (state, _, _) = self.particles.split_sums();
             s.bond_constants.extend(
                 self.bonds
@@ -450,12 +450,12 @@ impl World {
 
     fn contact_forces(&mut self, dt: f64) {
         let serial = self.serial();
-        let laws = Laws {
-            model: self.contact_model,
-            pair_laws: &self.scratch.pair_laws,
-            n_materials: self.materials.len(),
+        let laws = Laws::new(
+            self.contact_model,
+            &self.scratch.pair_laws,
+            self.materials.len(),
             dt,
-        };
+        );
         let (s, force, torque) = self.particles.split_sums();
         let nl = &mut self.scratch.neighbours;
         let (pairs, histories) = (&mut nl.pairs, &mut nl.histories);
@@ -543,12 +543,12 @@ impl World {
 
     fn wall_forces(&mut self, dt: f64) {
         let serial = self.serial();
-        let laws = Laws {
-            model: self.contact_model,
-            pair_laws: &self.scratch.pair_laws,
-            n_materials: self.materials.len(),
+        let laws = Laws::new(
+            self.contact_model,
+            &self.scratch.pair_laws,
+            self.materials.len(),
             dt,
-        };
+        );
         let (s, force, torque) = self.particles.split_sums();
         for (wall, contacts) in self.walls.iter_mut().zip(&mut self.wall_contacts) {
             wall.force = Vec3::zeros();

@@ -23,6 +23,23 @@ fn bonded_world() -> World {
     w
 }
 
+/// `steps` steps of a copy of `start` on a pool of `threads`, with the
+/// parallel passes even for these 1000 spheres.
+fn run_on(start: &World, threads: usize, steps: usize) -> World {
+    let mut w = start.clone();
+    w.parallel_min_particles = 0;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        for _ in 0..steps {
+            w.step();
+        }
+    });
+    w
+}
+
 #[test]
 fn sorting_along_the_curve_keeps_each_particles_state() {
     let mut a = bonded_world();
@@ -66,22 +83,9 @@ fn sorting_along_the_curve_keeps_each_particles_state() {
 #[test]
 fn one_and_two_threads_give_bit_identical_results() {
     let start = bonded_world();
-    let run = |threads: usize| {
-        let mut w = start.clone();
-        w.sort_every_steps = 100;
-        w.parallel_min_particles = 0; // the parallel passes even for 1000 spheres
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
-            for _ in 0..300 {
-                w.step();
-            }
-        });
-        w
-    };
-    let (one, two) = (run(1), run(2));
+    let mut start = start;
+    start.sort_every_steps = 100;
+    let (one, two) = (run_on(&start, 1, 300), run_on(&start, 2, 300));
     assert_eq!(one.particles.pos, two.particles.pos);
     assert_eq!(one.particles.vel, two.particles.vel);
     assert_eq!(one.particles.omega, two.particles.omega);
@@ -118,21 +122,7 @@ fn one_and_two_threads_agree_under_the_yade_law_with_breaking_bonds() {
         let r = x - centre;
         *v += hygrobond_dem::Vec3::new(0.5 * r.x, 0.5 * r.y, 0.0);
     }
-    let run = |threads: usize| {
-        let mut w = start.clone();
-        w.parallel_min_particles = 0;
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
-            for _ in 0..300 {
-                w.step();
-            }
-        });
-        w
-    };
-    let (one, two) = (run(1), run(2));
+    let (one, two) = (run_on(&start, 1, 300), run_on(&start, 2, 300));
     let broken = one.bond_counts.broken_tensile + one.bond_counts.broken_shear;
     assert!(broken > 10, "only {broken} bonds broke");
     assert_eq!(one.bond_counts, two.bond_counts);
