@@ -40,6 +40,14 @@ fn run_on(start: &World, threads: usize, steps: usize) -> World {
     w
 }
 
+/// Positions, velocities, spins and bonds equal bit for bit.
+fn assert_same_motion(a: &World, b: &World) {
+    assert_eq!(a.particles.pos, b.particles.pos);
+    assert_eq!(a.particles.vel, b.particles.vel);
+    assert_eq!(a.particles.omega, b.particles.omega);
+    assert_eq!(a.bonds, b.bonds);
+}
+
 #[test]
 fn sorting_along_the_curve_keeps_each_particles_state() {
     let mut a = bonded_world();
@@ -86,10 +94,7 @@ fn one_and_two_threads_give_bit_identical_results() {
     let mut start = start;
     start.sort_every_steps = 100;
     let (one, two) = (run_on(&start, 1, 300), run_on(&start, 2, 300));
-    assert_eq!(one.particles.pos, two.particles.pos);
-    assert_eq!(one.particles.vel, two.particles.vel);
-    assert_eq!(one.particles.omega, two.particles.omega);
-    assert_eq!(one.bonds, two.bonds);
+    assert_same_motion(&one, &two);
 }
 
 /// The YADE-comparable laws (one spring for contact and bond, pairs
@@ -126,10 +131,7 @@ fn one_and_two_threads_agree_under_the_yade_law_with_breaking_bonds() {
     let broken = one.bond_counts.broken_tensile + one.bond_counts.broken_shear;
     assert!(broken > 10, "only {broken} bonds broke");
     assert_eq!(one.bond_counts, two.bond_counts);
-    assert_eq!(one.particles.pos, two.particles.pos);
-    assert_eq!(one.particles.vel, two.particles.vel);
-    assert_eq!(one.particles.omega, two.particles.omega);
-    assert_eq!(one.bonds, two.bonds);
+    assert_same_motion(&one, &two);
 }
 
 /// Orientations are integrated only on request, and nothing else depends
@@ -146,10 +148,7 @@ fn tracking_orientations_does_not_change_the_motion() {
         w
     };
     let (off, on) = (run(false), run(true));
-    assert_eq!(off.particles.pos, on.particles.pos);
-    assert_eq!(off.particles.vel, on.particles.vel);
-    assert_eq!(off.particles.omega, on.particles.omega);
-    assert_eq!(off.bonds, on.bonds);
+    assert_same_motion(&off, &on);
     assert_eq!(off.particles.orientation, start.particles.orientation);
     let turned = on
         .particles
