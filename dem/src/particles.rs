@@ -19,7 +19,8 @@ pub struct Particles {
     pub vel: Vec<Vec3>,
     /// Angular velocity (rad/s), half-step as `vel`.
     pub omega: Vec<Vec3>,
-    /// Orientation (for output and bond rotations).
+    /// Orientation; integrated only if the world tracks orientations
+    /// (`World::track_orientation`: no law and no output reads it).
     pub orientation: Vec<UnitQuaternion<f64>>,
     /// Radius (m).
     pub radius: Vec<f64>,
