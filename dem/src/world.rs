@@ -483,10 +483,16 @@ impl World {
             .pair_adj
             .gather(&self.scratch.pair_out, force, torque);
     }
+
     fn bond_forces(&mut self, dt: f64) {
         let Some(law) = self.bond_law else { return };
         if self.bonds.is_empty() {
             return;
+        }
+        if self.scratch.bond_constants.len() != self.bonds.len() {
+            // Bonds changed behind `set_bonds`' back: rebuild what goes with them.
+            self.after_rebuild();
+            self.rebuild_bond_adjacency();
         }
         let serial = self.serial();
         let Scratch {

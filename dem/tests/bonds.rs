@@ -117,3 +117,36 @@ fn bond_across_gap_starts_force_free() {
     assert!(f.len() > 100, "a bond at rest never breaks");
     assert_eq!(f[0], Vec3::zeros());
 }
+
+/// A bond added to `World::bonds` directly (not through `set_bonds`) acts as
+/// one set properly: the step rebuilds what goes with the bond list.
+#[test]
+fn bond_pushed_directly_acts_like_one_set() {
+    let set_up = |direct: bool| {
+        let mut w = world(material(0.5, 0.5, 0.0), hertz_only(), DT, Vec3::zeros());
+        let a = w.add_sphere(Vec3::new(-R, 0.0, 0.0), R, 0);
+        let b = w.add_sphere(Vec3::new(R, 0.0, 0.0), R, 0);
+        w.particles.kinematic[a] = true;
+        w.particles.kinematic[b] = true;
+        w.particles.vel[b] = Vec3::new(SPEED, 0.0, 0.0);
+        let law = BondLaw::Parallel {
+            sigma_max: SIGMA,
+            tau_max: TAU,
+        };
+        w.set_bonds(Vec::new(), law);
+        w.step();
+        let bond = Bond::new(a as u32, b as u32, RB, 0.0, 0.0, KN, KT);
+        if direct {
+            w.bonds.push(bond);
+        } else {
+            w.set_bonds(vec![bond], law);
+        }
+        for _ in 0..100 {
+            w.step();
+        }
+        w.particles.force[b]
+    };
+    let (direct, set) = (set_up(true), set_up(false));
+    assert!(direct.x < 0.0, "the stretched bond pulls b back: {direct:?}");
+    assert_eq!(direct, set);
+}
