@@ -147,6 +147,9 @@ fn bond_pushed_directly_acts_like_one_set() {
         w.particles.force[b]
     };
     let (direct, set) = (set_up(true), set_up(false));
-    assert!(direct.x < 0.0, "the stretched bond pulls b back: {direct:?}");
+    assert!(
+        direct.x < 0.0,
+        "the stretched bond pulls b back: {direct:?}"
+    );
     assert_eq!(direct, set);
 }
