@@ -136,24 +136,7 @@ impl BondConstants {
         let pl = laws.pair(s.material[i], s.material[j]);
         let contact_stiffness = match law {
             BondLaw::Parallel { .. } => 0.0,
-            BondLaw::YadeCohesive { .. } => {
-                // The stiffness depends on the radii and moduli only.
-                let cg = ContactGeometry {
-                    normal: Vec3::z(),
-                    overlap: 0.0,
-                    distance: 0.0,
-                    r_i: s.radius[i],
-                    r_j: s.radius[j],
-                    r_eff: 0.0,
-                    m_eff: 0.0,
-                    rolling_inertia: 0.0,
-                    dv: Vec3::zeros(),
-                    omega_i: Vec3::zeros(),
-                    omega_j: Vec3::zeros(),
-                    dt: laws.dt,
-                };
-                yade_normal_stiffness(&cg, pl)
-            }
+            BondLaw::YadeCohesive { .. } => yade_normal_stiffness(s.radius[i], s.radius[j], pl),
         };
         Self {
             contact_stiffness,

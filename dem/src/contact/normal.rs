@@ -51,7 +51,7 @@ impl NormalLaw {
                 }
             }
             NormalLaw::YadeLinear => {
-                let k = yade_normal_stiffness(g, law);
+                let k = yade_normal_stiffness(g.r_i, g.r_j, law);
                 NormalForce {
                     force: k * d,
                     elastic: k * d,
@@ -68,13 +68,14 @@ impl NormalLaw {
 /// Between spheres these are the radii. Against a wall (our infinite
 /// radius) YADE's `Ig2_Wall_Sphere_ScGeom` sets `radius1 = radius2 = r`, the
 /// sphere's radius for both sides (YADE 2023.02a source, `hertzian = False`
-/// by default), so `k_n = 2 E_a E_b r/(E_a + E_b)`, `E r` for equal moduli.
+/// by default), so `k_n = 2 E_a E_b r/(E_a + E_b)`, `E r` for equal moduli:
+/// pass `r_j = f64::INFINITY` for a wall.
 /// (YADE's facets set `radius1 = 2 r` instead, `4/3 E r`; the comparison
 /// script gives its facet cylinder a modulus that restores ours.)
 #[inline(always)]
-pub fn yade_normal_stiffness(g: &ContactGeometry, law: &PairLaw) -> f64 {
+pub fn yade_normal_stiffness(r_i: f64, r_j: f64, law: &PairLaw) -> f64 {
     let (ea, eb) = (law.material.youngs_a, law.material.youngs_b);
-    let ra = g.r_i;
-    let rb = if g.r_j.is_finite() { g.r_j } else { g.r_i };
+    let ra = r_i;
+    let rb = if r_j.is_finite() { r_j } else { r_i };
     2.0 * ea * ra * eb * rb / (ea * ra + eb * rb)
 }
