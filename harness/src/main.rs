@@ -145,38 +145,7 @@ enum Command {
         json: bool,
     },
     /// Sensitivity sweep of the compression test (paper, Figures 6-8): strength against one parameter
-    Sweep {
-        /// What is varied: pre-compression pressure (Figure 6), saturation (Figure 7) or storage time (Figure 8)
-        #[arg(value_enum)]
-        kind: hygrobond::sweep::SweepKind,
-        /// TOML configuration; without it the paper's case on the embedded defaults
-        #[arg(long)]
-        config: Option<std::path::PathBuf>,
-        /// Override one key, e.g. --set moisture.saturation=0.2 (repeatable)
-        #[arg(long = "set", value_name = "KEY=VALUE")]
-        set: Vec<String>,
-        /// Comma-separated values in the unit of the key (Pa, -, h); default: the sweep's range
-        #[arg(long, allow_negative_numbers = true)]
-        values: Option<String>,
-        /// Seeds per value (test.seed, test.seed + 1, ...)
-        #[arg(long, default_value_t = hygrobond::sweep::DEFAULT_SEEDS)]
-        seeds: usize,
-        /// Output directory (default out/sweep_KIND)
-        #[arg(long)]
-        out: Option<std::path::PathBuf>,
-        /// Threads for the independent runs (default: all cores)
-        #[arg(long, conflicts_with = "serial")]
-        threads: Option<usize>,
-        /// Run one simulation after another
-        #[arg(long)]
-        serial: bool,
-        /// No progress bar
-        #[arg(long)]
-        quiet: bool,
-        /// Print one JSON object
-        #[arg(long)]
-        json: bool,
-    },
+    Sweep(hygrobond::sweep::SweepCli),
     /// Calibrate sigma_max, tau_max and t63 from two compression tests (paper, section 4)
     Calibrate(hygrobond::calibrate::CalibrateCli),
     /// Compare with the YADE references: capillary bridges, two-sphere bond, packing strength
@@ -366,30 +335,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 )?;
             }
         },
-        Command::Sweep {
-            kind,
-            config,
-            set,
-            values,
-            seeds,
-            out,
-            threads,
-            serial,
-            quiet,
-            json,
-        } => {
-            hygrobond::sweep::run_cli(&hygrobond::sweep::SweepCli {
-                kind,
-                config,
-                set,
-                values,
-                seeds,
-                out,
-                threads,
-                serial,
-                quiet,
-                json,
-            })?;
+        Command::Sweep(cli) => {
+            hygrobond::sweep::run_cli(&cli)?;
         }
         Command::Calibrate(cli) => {
             hygrobond::calibrate::run_cli(&cli)?;
