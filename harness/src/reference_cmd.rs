@@ -202,6 +202,29 @@ fn key_of(row: &[String], idx: &[usize]) -> Vec<String> {
 
 const MAX_PROBLEMS: usize = 8;
 
+impl FileComparison {
+    /// Nothing compared yet (not passed): the entry's file, tolerances and
+    /// volatile columns.
+    fn empty(e: &ManifestEntry, rows_committed: usize) -> Self {
+        Self {
+            file: e.file.clone(),
+            rows_committed,
+            rows_regenerated: 0,
+            rows_compared: 0,
+            values_compared: 0,
+            max_abs_diff: 0.0,
+            max_rel_diff: 0.0,
+            max_tolerance_ratio: 0.0,
+            worst: None,
+            rtol: e.rtol,
+            atol: e.atol,
+            skipped_columns: e.volatile(),
+            pass: false,
+            problems: Vec::new(),
+        }
+    }
+}
+
 /// Compare `new` with `committed` on the key columns of `entry`.
 /// `subset_allowed`: rows of `committed` may be missing from `new` (quick runs).
 pub fn compare_tables(
@@ -210,23 +233,9 @@ pub fn compare_tables(
     new: &CsvTable,
     subset_allowed: bool,
 ) -> FileComparison {
-    let volatile = entry.volatile();
-    let mut out = FileComparison {
-        file: entry.file.clone(),
-        rows_committed: committed.rows.len(),
-        rows_regenerated: new.rows.len(),
-        rows_compared: 0,
-        values_compared: 0,
-        max_abs_diff: 0.0,
-        max_rel_diff: 0.0,
-        max_tolerance_ratio: 0.0,
-        worst: None,
-        rtol: entry.rtol,
-        atol: entry.atol,
-        skipped_columns: volatile.clone(),
-        pass: false,
-        problems: Vec::new(),
-    };
+    let mut out = FileComparison::empty(entry, committed.rows.len());
+    out.rows_regenerated = new.rows.len();
+    let volatile = out.skipped_columns.clone();
     let problem = |out: &mut FileComparison, p: String| {
         if out.problems.len() < MAX_PROBLEMS {
             out.problems.push(p);
@@ -615,22 +624,9 @@ pub fn regenerate(opts: &RegenerateOptions) -> Result<serde_json::Value, CliErro
 }
 
 fn failed(e: &ManifestEntry, rows_committed: usize, why: String) -> FileComparison {
-    FileComparison {
-        file: e.file.clone(),
-        rows_committed,
-        rows_regenerated: 0,
-        rows_compared: 0,
-        values_compared: 0,
-        max_abs_diff: 0.0,
-        max_rel_diff: 0.0,
-        max_tolerance_ratio: 0.0,
-        worst: None,
-        rtol: e.rtol,
-        atol: e.atol,
-        skipped_columns: e.volatile(),
-        pass: false,
-        problems: vec![why],
-    }
+    let mut out = FileComparison::empty(e, rows_committed);
+    out.problems.push(why);
+    out
 }
 
 fn render(
