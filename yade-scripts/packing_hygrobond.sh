@@ -60,19 +60,8 @@ fi
 if [ "$COMMITTED" = 1 ]; then EXPORTS="$ROOT/reference-data/packing_exports"; else EXPORTS="$OUT/packing_exports"; fi
 [ -n "$WORK" ] || WORK="$(mktemp -d "${TMPDIR:-/tmp}/hygrobond-packing-XXXXXX")"
 mkdir -p "$WORK"
-HYGROBOND="${HYGROBOND:-$ROOT/target/release/hygrobond}"
-if [ ! -x "$HYGROBOND" ]; then
-    cargo build --release -p hygrobond
-    HYGROBOND="$ROOT/target/release/hygrobond"
-fi
-PY=python3
-[ -x /usr/bin/python3 ] && PY=/usr/bin/python3  # standard library only
-
-# The YADE-comparable configuration (docs/yade-packing-comparison.md): YADE's linear contact and
-# cohesive bond laws; time step 0.1 sqrt(m/k_n) (the linear-spring bound with safety 0.1, the same
-# number as export.rs's yade_time_step for equal spheres; the script checks they are equal); no VTK.
-COMPARABLE=(--set numerics.contact_model=yade-linear --set bond.model=yade-cohesive
-            --set numerics.spring_time_step_safety=0.1 --set output.vtk=false)
+# HYGROBOND, PY and COMPARABLE (the YADE-comparable configuration).
+source "$ROOT/yade-scripts/comparable.sh"
 
 summary_rows=()
 for N in $SEEDS; do

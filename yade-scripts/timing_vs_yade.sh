@@ -41,16 +41,8 @@ while [ $# -gt 0 ]; do
 done
 [ -n "$WORK" ] || WORK="$(mktemp -d "${TMPDIR:-/tmp}/hygrobond-timing-XXXXXX")"
 mkdir -p "$WORK"
-HYGROBOND="${HYGROBOND:-$ROOT/target/release/hygrobond}"
-if [ ! -x "$HYGROBOND" ]; then
-    cargo build --release -p hygrobond
-    HYGROBOND="$ROOT/target/release/hygrobond"
-fi
-PY=python3
-[ -x /usr/bin/python3 ] && PY=/usr/bin/python3
-# as in yade-scripts/packing_hygrobond.sh
-COMPARABLE=(--set numerics.contact_model=yade-linear --set bond.model=yade-cohesive
-            --set numerics.spring_time_step_safety=0.1 --set output.vtk=false)
+# HYGROBOND, PY and COMPARABLE, as packing_hygrobond.sh runs them.
+source "$ROOT/yade-scripts/comparable.sh"
 load() { echo "   load: $(uptime | sed 's/.*load average/load average/')" >&2; }
 
 {
