@@ -188,20 +188,11 @@ impl NeighbourList {
                 h.normal = -h.normal;
             }
         }
-        // Sort pairs and histories together (the scratch arrays hold the copy).
-        self.old_pairs.clear();
-        self.old_pairs.extend_from_slice(&self.pairs);
-        self.old_histories.clear();
-        self.old_histories.extend_from_slice(&self.histories);
-        self.cell_items.clear();
-        self.cell_items.extend(0..self.pairs.len() as u32);
-        let old = &self.old_pairs;
-        self.cell_items
-            .sort_unstable_by_key(|&k| (old[k as usize].i, old[k as usize].j));
-        for (slot, &k) in self.cell_items.iter().enumerate() {
-            self.pairs[slot] = self.old_pairs[k as usize];
-            self.histories[slot] = self.old_histories[k as usize];
-        }
+        // Sort pairs and histories together (keys are unique: deterministic).
+        let mut both: Vec<(Pair, ContactHistory)> =
+            self.pairs.drain(..).zip(self.histories.drain(..)).collect();
+        both.sort_unstable_by_key(|(p, _)| (p.i, p.j));
+        (self.pairs, self.histories) = both.into_iter().unzip();
         self.reference.clear(); // forces a rebuild
     }
 }
