@@ -352,9 +352,9 @@ impl Config {
                 }
             }
         }
-        let config: Config = toml::Value::Table(table)
+        let config: Config = toml::Value::Table(table.clone())
             .try_into()
-            .map_err(|e: toml::de::Error| ConfigError(format!("configuration: {}", e.message())))?;
+            .map_err(|e: toml::de::Error| wrong_type(&table, &known, e))?;
         config.validate()?;
         Ok(config)
     }
@@ -512,4 +512,32 @@ impl Config {
         }
         Ok(())
     }
+}
+
+/// The error of a value of the wrong type, naming its key: each key is
+/// tried alone (the other keys at their defaults) until one fails.
+fn wrong_type(table: &toml::Table, known: &toml::Table, whole: toml::de::Error) -> ConfigError {
+    for (section, values) in table {
+        let Some(values) = values.as_table() else {
+            continue;
+        };
+        for (key, value) in values {
+            let mut one = toml::Table::new();
+            let mut t = toml::Table::new();
+            t.insert(key.clone(), value.clone());
+            one.insert(section.clone(), toml::Value::Table(t));
+            if let Err(e) = Config::deserialize(toml::Value::Table(one)) {
+                let default = known
+                    .get(section)
+                    .and_then(|s| s.get(key))
+                    .map(|d| format!(" (default {d})"))
+                    .unwrap_or_default();
+                return ConfigError(format!(
+                    "{section}.{key} = {value}: {}{default}",
+                    e.message()
+                ));
+            }
+        }
+    }
+    ConfigError(format!("configuration: {}", whole.message()))
 }

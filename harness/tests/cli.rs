@@ -274,6 +274,29 @@ fn bad_values_exit_2_with_one_line() {
     assert!(err.contains("0.05 <= --saturation <= 0.3"), "{err}");
 }
 
+/// A configuration value of the wrong type names its key, the value, what
+/// was expected and the default.
+#[test]
+fn config_value_of_the_wrong_type_names_its_key() {
+    rejects(
+        &["uct", "--set", "numerics.parallel_min_particles=-1", "--quiet"],
+        "numerics.parallel_min_particles = -1: invalid value: integer `-1`, expected usize (default 5000)",
+    );
+    rejects(
+        &[
+            "uct",
+            "--set",
+            "numerics.track_orientation=maybe",
+            "--quiet",
+        ],
+        "numerics.track_orientation = \"maybe\"",
+    );
+    rejects(
+        &["uct", "--set", "test.seed=x", "--quiet"],
+        "expected u64 (default 1)",
+    );
+}
+
 #[test]
 fn permissive_computes_and_flags() {
     let v = json(&[
