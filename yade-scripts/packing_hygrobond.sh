@@ -8,7 +8,7 @@
 #
 # For each seed N (default 1 2 3):
 #   1. packing: the paper's sample (fill, settle, strike-off, pre-compression) with our engine in the
-#      YADE-comparable configuration ($COMPARABLE below), checkpoint after pre-compression:
+#      YADE-comparable configuration ($COMPARABLE, yade-scripts/comparable.sh), checkpoint after pre-compression:
 #        hygrobond uct --seed N $COMPARABLE --set test.max_strain=0.001 --out WORK/seed-N/packing
 #      (its own crush is cut short: only the checkpoint is used);
 #   2. mould off: the cylinder wall is set inactive in a copy of the checkpoint, so that both codes
