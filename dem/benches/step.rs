@@ -60,7 +60,7 @@ fn world(block: &Block, n: usize, bonds: bool) -> World {
     w.parallel_min_particles = 0;
     if bonds {
         let c = Config::default();
-        bond_with_defaults(&mut w, 0.42, c.bond.sigma_max_pa, c.bond.tau_max_pa);
+        bond_with_defaults(&mut w, 0.42, c.run.bond.sigma_max_pa, c.run.bond.tau_max_pa);
         let dt = w
             .settings
             .dt

@@ -9,20 +9,25 @@
 //! forces, then leap-frog integration.
 
 pub mod bond;
+pub mod bonding;
 pub mod config;
 pub mod contact;
 pub mod curve;
-pub mod fill;
+pub mod error;
+pub mod experiment;
 pub mod forces;
 pub mod gather;
+pub mod io;
 pub mod material;
 pub mod neighbour;
 pub mod packing;
 pub mod particles;
 pub mod timestep;
-pub mod uct;
-pub mod vtk;
 pub mod walls;
 pub mod world;
+
+/// The compression test at its former path, for `packing.rs` until it calls
+/// [`bonding`] directly.
+pub use experiment::uct;
 
 pub use particles::Vec3;

@@ -37,10 +37,11 @@
 //! most a factor 100 before a bracket exists. Targets that no parameter in
 //! range reaches are errors that name the input.
 
-use crate::cli_error::{alias, finite, from_kernel, CliError};
-use crate::uct_cmd::{merge_with_checkpoint, with_threads};
+use crate::cli_error::{finite, from_kernel, CliError};
+use crate::uct_cmd::with_threads;
+use hygrobond_dem::bonding::BondingPlan;
 use hygrobond_dem::config::Config;
-use hygrobond_dem::uct::{self, Checkpoint, Silent};
+use hygrobond_dem::experiment::uct::{self, Checkpoint, Silent};
 use hygrobond_kernel::policy::SATURATION_VALIDITY;
 use hygrobond_kernel::{bond, moisture, water};
 use serde::Serialize;
@@ -394,44 +395,31 @@ pub fn calibrate(o: &CalibrateOptions) -> Result<Calibration, CliError> {
     let cond = &o.conditions;
     let mut base = o.config.clone();
     if let Some(p) = cond.precompression_pa {
-        base.test.precompression_pa = p;
+        base.packing.test.precompression_pa = p;
     }
-    let mut solubility = base.bond.solubility;
+    let mut solubility = base.run.bond.solubility;
     if let Some(t) = cond.temperature_c {
-        solubility = bond::solubility(t).map_err(|e| {
-            from_kernel(
-                e,
-                &[alias("temperature_c", "--temperature-c")],
-                "--temperature-c",
-            )
-        })?;
-        base.bond.temperature_c = t;
-    } else if base.bond.temperature_c >= 0.0 {
-        solubility = bond::solubility(base.bond.temperature_c)
+        solubility = bond::solubility(t).map_err(|e| from_kernel(e, "--temperature-c"))?;
+        base.run.bond.temperature_c = t;
+    } else if base.run.bond.temperature_c >= 0.0 {
+        solubility = bond::solubility(base.run.bond.temperature_c)
             .map_err(|e| CliError::new(format!("bond.temperature_c: {e}")))?;
     }
     if let Some(s) = cond.saturation {
-        base.moisture.saturation = s;
+        base.run.moisture.saturation = s;
     }
     // The sorption isotherm's moisture content (the saturation needs the porosity of the packing).
     let moisture_content = match cond.relative_humidity_pct {
         Some(rh) => Some(
-            moisture::sorption_moisture_content(finite("--relative-humidity-pct", rh)?).map_err(
-                |e| {
-                    from_kernel(
-                        e,
-                        &[alias("relative_humidity_pct", "--relative-humidity-pct")],
-                        "--relative-humidity-pct",
-                    )
-                },
-            )?,
+            moisture::sorption_moisture_content(finite("--relative-humidity-pct", rh)?)
+                .map_err(|e| from_kernel(e, "--relative-humidity-pct"))?,
         ),
         None => None,
     };
     base.validate()
-        .map_err(|e| CliError::new(format!("configuration: {}", e.0)))?;
+        .map_err(|e| CliError::new(format!("configuration: {e}")))?;
 
-    let threads = base.numerics.threads;
+    let threads = base.run.numerics.threads;
     with_threads(threads, move || {
         calibrate_on(o, base, solubility, moisture_content, started)
     })
@@ -447,10 +435,10 @@ fn calibrate_on(
     let cond = &o.conditions;
     let t_pack = Instant::now();
     let cp: Checkpoint = uct::prepare_packing(&base, &mut Silent)
-        .map_err(|e| CliError::new(format!("packing: {}", e.0)))?;
+        .map_err(|e| CliError::new(format!("packing: {}", e)))?;
     let packing_wall = t_pack.elapsed().as_secs_f64();
-    let porosity = if base.moisture.porosity > 0.0 {
-        base.moisture.porosity
+    let porosity = if base.run.moisture.porosity > 0.0 {
+        base.run.moisture.porosity
     } else {
         cp.porosity
     };
@@ -460,11 +448,13 @@ fn calibrate_on(
         let t_liquid = cond.temperature_c.unwrap_or(25.0);
         let rho_l = water::liquid_density_kg_m3(t_liquid)
             .map_err(|e| CliError::new(format!("--temperature-c: {e}")))?;
-        let s =
-            moisture::saturation_from_moisture(x, porosity, base.particles.density_kg_m3, rho_l)
-                .map_err(|e| {
-                    CliError::new(format!("saturation from --relative-humidity-pct {rh}: {e}"))
-                })?;
+        let s = moisture::saturation_from_moisture(
+            x,
+            porosity,
+            base.packing.particles.density_kg_m3,
+            rho_l,
+        )
+        .map_err(|e| CliError::new(format!("saturation from --relative-humidity-pct {rh}: {e}")))?;
         if !SATURATION_VALIDITY.contains(s) {
             return Err(CliError::new(format!(
                 "--relative-humidity-pct = {rh} gives X = {:.4} % (Table 4) and S = {s:.4} by (16) at porosity {porosity:.4}, \
@@ -474,7 +464,7 @@ fn calibrate_on(
                 SATURATION_VALIDITY.max
             )));
         }
-        base.moisture.saturation = s;
+        base.run.moisture.saturation = s;
         saturation_source = format!(
             "sorption isotherm (Table 4, 25 °C) at RH {rh} % and (16) with porosity {porosity:.4}, liquid density {rho_l:.1} kg/m^3"
         );
@@ -493,8 +483,13 @@ fn calibrate_on(
         };
     }
     // The sizer must accept the conditions before the searches start.
-    uct::bond_sizer(&base, cp.porosity)
-        .map_err(|e| CliError::new(format!("conditions: {}", e.0)))?;
+    BondingPlan::new(
+        &base.run.moisture,
+        &base.run.bond,
+        cp.porosity,
+        base.packing.particles.youngs_modulus_pa,
+    )
+    .map_err(|e| CliError::new(format!("conditions: {e}")))?;
 
     let ratio = o.shear_to_normal_ratio;
     let mut iterations: Vec<Iteration> = Vec::new();
@@ -507,16 +502,15 @@ fn calibrate_on(
                         target: f64|
      -> Result<f64, CliError> {
         let mut c = base.clone();
-        c.bond.sigma_max_pa = sigma_max;
-        c.bond.tau_max_pa = ratio * sigma_max;
-        c.bond.t63_h = t63;
-        c.bond.storage_time_h = storage;
+        c.run.bond.sigma_max_pa = sigma_max;
+        c.run.bond.tau_max_pa = ratio * sigma_max;
+        c.run.bond.t63_h = t63;
+        c.run.bond.storage_time_h = storage;
         c.validate()
-            .map_err(|e| CliError::new(format!("{stage}: {}", e.0)))?;
-        let c = merge_with_checkpoint(&c, &cp);
+            .map_err(|e| CliError::new(format!("{stage}: {}", e)))?;
         let t0 = Instant::now();
-        let r = uct::crush_from(&c, cp.clone(), &mut Silent, t0)
-            .map_err(|e| CliError::new(format!("{stage}: {}", e.0)))?;
+        let r = uct::crush_from(&c.run, cp.clone(), &mut Silent, t0)
+            .map_err(|e| CliError::new(format!("{stage}: {}", e)))?;
         let f = r.compressive_strength_pa;
         let it = Iteration {
             simulation: iterations.len() + 1,
@@ -554,7 +548,7 @@ fn calibrate_on(
 
     let (s1, s2, t1, t2) = (o.sigma1_pa, o.sigma2_pa, o.t1_h, o.t2_h);
     let t63_guess = t63_first_guess(s1, s2, t2);
-    let sigma_ref = base.bond.sigma_max_pa;
+    let sigma_ref = base.run.bond.sigma_max_pa;
     let mut t63 = t63_guess;
     let mut sigma_max = sigma_ref;
     let mut sigma_guess = f64::NAN;
@@ -660,10 +654,10 @@ fn calibrate_on(
         ));
     }
     let mut config = base.clone();
-    config.bond.sigma_max_pa = sigma_max;
-    config.bond.tau_max_pa = ratio * sigma_max;
-    config.bond.t63_h = t63;
-    config.bond.storage_time_h = t1;
+    config.run.bond.sigma_max_pa = sigma_max;
+    config.run.bond.tau_max_pa = ratio * sigma_max;
+    config.run.bond.t63_h = t63;
+    config.run.bond.storage_time_h = t1;
     let n_sim = iterations.len();
     Ok(Calibration {
         sigma_max_pa: sigma_max,
@@ -676,13 +670,13 @@ fn calibrate_on(
         t2_h: t2,
         simulated_sigma1_pa: f1,
         simulated_sigma2_pa: f2,
-        saturation: base.moisture.saturation,
+        saturation: base.run.moisture.saturation,
         saturation_source,
         moisture_content,
         temperature_c: cond.temperature_c,
         solubility,
         porosity,
-        precompression_pa: base.test.precompression_pa,
+        precompression_pa: base.packing.test.precompression_pa,
         progress_at_t1: p1,
         progress_at_t2: p2,
         strength_exponent: (f2 / f1).ln() / (p2 / p1).ln(),
@@ -805,12 +799,8 @@ pub fn run_cli(a: &CalibrateCli) -> Result<Calibration, CliError> {
     let cal = calibrate(&o)?;
     let text = material_toml(&cal);
     // The file must be one that `hygrobond uct --config` accepts.
-    Config::load(Some(&text), &[]).map_err(|e| {
-        CliError::new(format!(
-            "internal: the calibrated file does not load: {}",
-            e.0
-        ))
-    })?;
+    Config::load(Some(&text), &[])
+        .map_err(|e| CliError::new(format!("internal: the calibrated file does not load: {e}")))?;
     std::fs::write(&out, &text)
         .map_err(|e| CliError::new(format!("--out {}: {e}", out.display())))?;
     let iter_csv = out.with_file_name(format!(

@@ -1,7 +1,7 @@
 //! Command-line errors: one line on stderr, exit status 2, naming the flag
 //! (or configuration key), its value and the valid range.
 
-use hygrobond_kernel::{ErrorKind, KernelError, ValidRange};
+use hygrobond_kernel::{ErrorKind, KernelError, Param, ValidRange};
 use std::fmt;
 
 /// A user-facing error; `main` prints it as one line and exits with 2.
@@ -22,28 +22,57 @@ impl CliError {
     }
 }
 
-/// How a kernel parameter appears to the user: its flag or key, and the
-/// factor from the kernel's unit to the user's (e.g. rad -> deg).
-#[derive(Debug, Clone, Copy)]
-pub struct Alias {
-    pub kernel: &'static str,
-    pub user: &'static str,
+/// How a kernel parameter appears on the command line: its flag, and the
+/// factor from the kernel's unit to the flag's (e.g. rad -> deg).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Flag {
+    pub name: &'static str,
     pub scale: f64,
 }
 
-pub const fn alias(kernel: &'static str, user: &'static str) -> Alias {
-    Alias {
-        kernel,
-        user,
-        scale: 1.0,
-    }
+const fn flag_of(name: &'static str) -> Option<Flag> {
+    Some(Flag { name, scale: 1.0 })
 }
 
-pub const fn alias_scaled(kernel: &'static str, user: &'static str, scale: f64) -> Alias {
-    Alias {
-        kernel,
-        user,
-        scale,
+/// The flag of the kernel commands (`bridge`, `bond`, `moisture`) that
+/// sets a kernel parameter; `None` for derived quantities. Exhaustive: a
+/// new kernel parameter needs a decision here.
+pub fn flag(p: Param) -> Option<Flag> {
+    match p {
+        Param::Saturation => flag_of("--saturation"),
+        Param::Porosity => flag_of("--porosity"),
+        Param::GapRatio => flag_of("--gap-ratio"),
+        Param::ContactAngleRad => Some(Flag {
+            name: "--contact-angle-deg",
+            scale: 180.0 / std::f64::consts::PI,
+        }),
+        Param::StorageTimeH => flag_of("--storage-time-h"),
+        Param::T63H => flag_of("--t63-h"),
+        Param::Solubility => flag_of("--solubility"),
+        Param::TemperatureC => flag_of("--temperature-c"),
+        Param::RelativeHumidityPct => flag_of("--relative-humidity-pct"),
+        Param::ParticleDensityKgM3 => flag_of("--particle-density"),
+        Param::LiquidDensityKgM3 => flag_of("--liquid-density"),
+        // Derived from the flags, or inputs that no kernel command takes.
+        Param::FPk
+        | Param::FillingAngleRad
+        | Param::LiquidBridgeRadius
+        | Param::BondRadius
+        | Param::BondRadiusM
+        | Param::YoungsModulusPa
+        | Param::LengthM
+        | Param::DiameterM
+        | Param::StiffnessPerArea
+        | Param::SurfaceTensionNM
+        | Param::R1M
+        | Param::R2M
+        | Param::CapillaryPressurePa
+        | Param::LiquidVolumeM3
+        | Param::TotalVolumeM3
+        | Param::LiquidMassKg
+        | Param::DryParticleMassKg
+        | Param::MoistureContent
+        | Param::CubicCoefficients => None,
     }
 }
 
@@ -62,31 +91,39 @@ impl fmt::Display for Range<'_> {
     }
 }
 
-/// Translate a kernel error into the user's names and units. Parameters
-/// without an alias are derived quantities: say what they derive from.
-pub fn from_kernel(err: KernelError, aliases: &[Alias], derived_from: &str) -> CliError {
+/// Translate a kernel error into the flag's name and unit. Parameters
+/// without a flag are derived quantities: say what they derive from.
+pub fn from_kernel(err: KernelError, derived_from: &str) -> CliError {
     let what = match err.kind {
         ErrorKind::OutOfRange => "is out of range",
         ErrorKind::OutsideModelValidity => {
             "is outside the model's validity range (use --permissive to compute it anyway, flagged as extrapolated)"
         }
     };
-    match aliases.iter().find(|a| a.kernel == err.parameter) {
+    match flag(err.param) {
         Some(a) => {
             let valid = scaled(err.valid, a.scale);
             CliError(format!(
                 "{} = {} {what}; valid: {}",
-                a.user,
+                a.name,
                 err.value * a.scale,
-                Range(&valid, a.user)
+                Range(&valid, a.name)
             ))
         }
-        None => CliError(format!(
-            "{} = {} (derived from {derived_from}) {what}; valid: {}",
-            err.parameter,
-            err.value,
-            Range(&err.valid, err.parameter)
-        )),
+        None => {
+            let name = err.param.name();
+            CliError(format!(
+                "{name} = {} (derived from {derived_from}) {what}; valid: {}",
+                err.value,
+                Range(&err.valid, name)
+            ))
+        }
+    }
+}
+
+impl From<hygrobond_dem::error::DemError> for CliError {
+    fn from(e: hygrobond_dem::error::DemError) -> Self {
+        CliError(e.to_string())
     }
 }
 
@@ -109,5 +146,62 @@ pub fn in_range(flag: &str, value: f64, valid: ValidRange) -> Result<f64, CliErr
             "{flag} = {value} is out of range; valid: {}",
             Range(&valid, flag)
         )))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every flag is a flag of a kernel command, no two parameters share
+    /// one, and the inputs of the bond model all have one.
+    #[test]
+    fn flags_are_distinct_and_cover_the_bond_inputs() {
+        let mut seen = Vec::new();
+        for p in Param::ALL {
+            if let Some(f) = flag(p) {
+                assert!(f.name.starts_with("--"), "{p:?}");
+                assert!(!seen.contains(&f.name), "{} twice", f.name);
+                seen.push(f.name);
+            }
+        }
+        for p in [
+            Param::Saturation,
+            Param::Porosity,
+            Param::GapRatio,
+            Param::ContactAngleRad,
+            Param::StorageTimeH,
+            Param::T63H,
+            Param::Solubility,
+        ] {
+            assert!(flag(p).is_some(), "{p:?}");
+        }
+    }
+
+    /// A kernel error names the flag in the flag's unit.
+    #[test]
+    fn kernel_errors_name_the_flag_in_its_unit() {
+        let e = KernelError {
+            param: Param::ContactAngleRad,
+            value: std::f64::consts::FRAC_PI_2,
+            valid: ValidRange::closed_open(0.0, std::f64::consts::FRAC_PI_2),
+            kind: ErrorKind::OutOfRange,
+        };
+        let msg = from_kernel(e, "x").0;
+        assert!(
+            msg.starts_with("--contact-angle-deg = 90 is out of range"),
+            "{msg}"
+        );
+        let d = KernelError {
+            param: Param::FPk,
+            value: 20.0,
+            valid: ValidRange::closed(0.1, 18.0),
+            kind: ErrorKind::OutsideModelValidity,
+        };
+        let msg = from_kernel(d, "--saturation").0;
+        assert!(
+            msg.starts_with("f_pk = 20 (derived from --saturation)"),
+            "{msg}"
+        );
     }
 }

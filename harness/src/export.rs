@@ -8,8 +8,9 @@
 //! and stop rule, damping, gravity and materials.
 
 use crate::cli_error::CliError;
+use hygrobond_dem::bonding::create_bonds;
 use hygrobond_dem::config::Config;
-use hygrobond_dem::uct::{self, Checkpoint};
+use hygrobond_dem::experiment::uct::Checkpoint;
 use hygrobond_dem::walls::WallShape;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -22,7 +23,7 @@ use std::path::Path;
 /// times below YADE's choice (docs/yade-packing-comparison.md, 4.2.3).
 pub fn yade_time_step(c: &Config, cp: &Checkpoint) -> f64 {
     let p = &cp.world.particles;
-    let e = c.particles.youngs_modulus_pa;
+    let e = c.packing.particles.youngs_modulus_pa;
     (0..p.len())
         .map(|i| 0.1 * (p.mass[i] / (e * p.radius[i])).sqrt())
         .fold(f64::INFINITY, f64::min)
@@ -31,8 +32,8 @@ pub fn yade_time_step(c: &Config, cp: &Checkpoint) -> f64 {
 /// The time step of the comparable crush: `numerics.time_step_s` if set,
 /// else [`yade_time_step`].
 pub fn comparison_time_step(c: &Config, cp: &Checkpoint) -> f64 {
-    if c.numerics.time_step_s > 0.0 {
-        c.numerics.time_step_s
+    if c.run.numerics.time_step_s > 0.0 {
+        c.run.numerics.time_step_s
     } else {
         yade_time_step(c, cp)
     }
@@ -42,7 +43,7 @@ pub fn comparison_time_step(c: &Config, cp: &Checkpoint) -> f64 {
 pub fn write(dir: &Path, c: &Config, cp: &Checkpoint) -> Result<(), CliError> {
     let io = |e: std::io::Error| CliError::new(format!("--export-yade {}: {e}", dir.display()));
     std::fs::create_dir_all(dir).map_err(io)?;
-    let summary = uct::create_bonds(c, &cp.world, cp.porosity).map_err(|e| CliError::new(e.0))?;
+    let summary = create_bonds(c, &cp.world, cp.porosity)?;
     let w = &cp.world;
     let p = &w.particles;
     let plane_z = |k: usize| w.walls[k].plane_point().map(|x| x.z);
@@ -55,15 +56,15 @@ pub fn write(dir: &Path, c: &Config, cp: &Checkpoint) -> Result<(), CliError> {
             z_max,
         } => (radius, z_min, z_max),
         WallShape::Plane { .. } => (
-            0.5 * c.test.cylinder_diameter_m,
+            0.5 * c.packing.test.cylinder_diameter_m,
             0.0,
-            c.test.cylinder_height_m,
+            c.packing.test.cylinder_height_m,
         ),
     };
     // Friction and moduli as our engine pairs them (PairMaterial: the mean
     // friction of the two materials).
-    let mu_pp = c.particles.sliding_friction;
-    let mu_pw = 0.5 * (c.particles.sliding_friction + c.walls.sliding_friction);
+    let mu_pp = c.packing.particles.sliding_friction;
+    let mu_pw = 0.5 * (c.packing.particles.sliding_friction + c.packing.walls.sliding_friction);
     let mut t = String::new();
     let _ = writeln!(
         t,
@@ -71,7 +72,11 @@ pub fn write(dir: &Path, c: &Config, cp: &Checkpoint) -> Result<(), CliError> {
          yade-scripts/packing_strength.py.\n# Format and meaning: docs/yade-packing-comparison.md.",
         env!("CARGO_PKG_VERSION")
     );
-    let _ = writeln!(t, "name = \"seed-{}\"\nseed = {}", c.test.seed, c.test.seed);
+    let _ = writeln!(
+        t,
+        "name = \"seed-{}\"\nseed = {}",
+        c.packing.test.seed, c.packing.test.seed
+    );
     let _ = writeln!(
         t,
         "particles = {}\nbond_count = {}\nporosity = {:?}\nstruck_off = {}\nsettled = {}",
@@ -100,24 +105,24 @@ pub fn write(dir: &Path, c: &Config, cp: &Checkpoint) -> Result<(), CliError> {
         t,
         "[material]\ndensity_kg_m3 = {:?}\nyoungs_modulus_pa = {:?}\nks_over_kn = {:?}\n\
          friction = {mu_pp:?}\nlocal_damping = {:?}",
-        c.particles.density_kg_m3,
-        c.particles.youngs_modulus_pa,
-        c.bond.yade_ks_over_kn,
-        c.numerics.local_damping_crush
+        c.packing.particles.density_kg_m3,
+        c.packing.particles.youngs_modulus_pa,
+        c.run.bond.yade_ks_over_kn,
+        c.run.numerics.local_damping_crush
     );
     let _ = writeln!(
         t,
         "[walls]\nyoungs_modulus_pa = {:?}\nfriction = {mu_pw:?}",
-        c.walls.youngs_modulus_pa
+        c.packing.walls.youngs_modulus_pa
     );
     let _ = writeln!(
         t,
         "[crush]\nplate_speed_m_s = {:?}\nmax_strain = {:?}\nstop_below_peak_fraction = {:?}\n\
          record_every_steps = {}",
-        c.test.plate_speed_m_s,
-        c.test.max_strain,
-        c.test.stop_below_peak_fraction,
-        c.output.record_every_steps
+        c.run.crush.plate_speed_m_s,
+        c.run.crush.max_strain,
+        c.run.crush.stop_below_peak_fraction,
+        c.run.output.record_every_steps
     );
     let _ = writeln!(
         t,
@@ -125,7 +130,7 @@ pub fn write(dir: &Path, c: &Config, cp: &Checkpoint) -> Result<(), CliError> {
          # u_np at creation: 0 for overlapping pairs (the contact force is kept), the initial u_n\n\
          # for gap bonds (force-free); moments off; fragile.\n\
          unp_rule = \"min(un, 0)\"\nmoments = false",
-        c.bond.sigma_max_pa, c.bond.tau_max_pa
+        c.run.bond.sigma_max_pa, c.run.bond.tau_max_pa
     );
     std::fs::write(dir.join("export.toml"), t).map_err(io)?;
     let mut s =
@@ -149,8 +154,8 @@ pub fn write(dir: &Path, c: &Config, cp: &Checkpoint) -> Result<(), CliError> {
             b.j,
             b.gap_at_creation,
             b.radius,
-            c.bond.sigma_max_pa * a,
-            c.bond.tau_max_pa * a
+            c.run.bond.sigma_max_pa * a,
+            c.run.bond.tau_max_pa * a
         );
     }
     std::fs::write(dir.join("bonds.csv"), s).map_err(io)?;
@@ -174,7 +179,7 @@ fn contacts_csv(c: &Config, cp: &Checkpoint, bonds: &[hygrobond_dem::bond::Bond]
     let w = &cp.world;
     let mut s = format!(
         "# contact_model = {}\nbody1,body2,shear_force_x_n,shear_force_y_n,shear_force_z_n\n",
-        c.numerics.contact_model
+        c.run.numerics.contact_model
     );
     let mut bonded: Vec<(u32, u32)> = bonds.iter().map(|b| (b.i.min(b.j), b.i.max(b.j))).collect();
     bonded.sort_unstable();

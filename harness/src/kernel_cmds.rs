@@ -1,22 +1,13 @@
 //! The subcommands that expose the kernel: `bridge`, `bond`, `moisture`.
 //! Each returns a JSON object; `main` prints it or a text rendering.
 
-use crate::cli_error::{alias, alias_scaled, finite, from_kernel, in_range, Alias, CliError};
+use crate::cli_error::{finite, from_kernel, in_range, CliError};
 use hygrobond_kernel::policy::SATURATION_VALIDITY;
 use hygrobond_kernel::sizing::{BondInputs, BondSizer, FillingAngleMethod};
 use hygrobond_kernel::{
     bond, capillary, cubic, filling, moisture, toroidal, water, ValidRange, Validity,
 };
 use serde_json::{json, Value};
-
-const DEG: f64 = 180.0 / std::f64::consts::PI;
-
-const BRIDGE_ALIASES: &[Alias] = &[
-    alias("saturation", "--saturation"),
-    alias("porosity", "--porosity"),
-    alias("gap_ratio", "--gap-ratio"),
-    alias_scaled("contact_angle_rad", "--contact-angle-deg", DEG),
-];
 
 fn validity(permissive: bool) -> Validity {
     if permissive {
@@ -53,7 +44,7 @@ pub fn bridge(
 ) -> Result<Value, CliError> {
     let policy = validity(permissive);
     let derived = "--saturation, --porosity and --contact-angle-deg";
-    let ke = |e| from_kernel(e, BRIDGE_ALIASES, derived);
+    let ke = |e| from_kernel(e, derived);
     let saturation = finite("--saturation", saturation)?;
     let porosity = finite("--porosity", porosity)?;
     let delta = contact_angle(contact_angle_deg)?;
@@ -117,17 +108,6 @@ pub fn bridge(
     Ok(out)
 }
 
-const BOND_ALIASES: &[Alias] = &[
-    alias("saturation", "--saturation"),
-    alias("porosity", "--porosity"),
-    alias("gap_ratio", "--gap-ratio"),
-    alias("storage_time_h", "--storage-time-h"),
-    alias("t63_h", "--t63-h"),
-    alias("solubility", "--solubility"),
-    alias("temperature_c", "--temperature-c"),
-    alias_scaled("contact_angle_rad", "--contact-angle-deg", DEG),
-];
-
 /// Inputs of `hygrobond bond`.
 #[derive(Debug, Clone, Copy)]
 pub struct BondArgs {
@@ -147,7 +127,7 @@ pub struct BondArgs {
 pub fn bond(a: BondArgs) -> Result<Value, CliError> {
     let policy = validity(a.permissive);
     let derived = "--saturation, --porosity and --contact-angle-deg";
-    let ke = |e| from_kernel(e, BOND_ALIASES, derived);
+    let ke = |e| from_kernel(e, derived);
     for (flag, v) in [
         ("--saturation", a.saturation),
         ("--porosity", a.porosity),
@@ -199,13 +179,6 @@ pub fn bond(a: BondArgs) -> Result<Value, CliError> {
     }))
 }
 
-const MOISTURE_ALIASES: &[Alias] = &[
-    alias("relative_humidity_pct", "--relative-humidity-pct"),
-    alias("porosity", "--porosity"),
-    alias("particle_density_kg_m3", "--particle-density"),
-    alias("liquid_density_kg_m3", "--liquid-density"),
-];
-
 /// `hygrobond moisture`: Table 4 and (16). Without `--liquid-density` the
 /// density of water at 25 °C (the isotherm's temperature) is used.
 pub fn moisture(
@@ -215,7 +188,7 @@ pub fn moisture(
     liquid_density: Option<f64>,
     permissive: bool,
 ) -> Result<Value, CliError> {
-    let ke = |e| from_kernel(e, MOISTURE_ALIASES, "the inputs");
+    let ke = |e| from_kernel(e, "the inputs");
     let rh = finite("--relative-humidity-pct", relative_humidity_pct)?;
     let rho_l = match liquid_density {
         Some(r) => finite("--liquid-density", r)?,

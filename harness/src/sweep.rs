@@ -29,9 +29,9 @@
 
 use crate::cli_error::CliError;
 use crate::plot::{self, ChartOptions, Series, Style};
-use crate::uct_cmd::{merge_with_checkpoint, with_threads};
+use crate::uct_cmd::with_threads;
 use hygrobond_dem::config::Config;
-use hygrobond_dem::uct::{self, Checkpoint, Silent, UctResult};
+use hygrobond_dem::experiment::uct::{self, Checkpoint, Silent, UctResult};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -101,7 +101,7 @@ impl SweepKind {
                 (5.0, 1.0),
             ]
             .iter()
-            .map(|(num, den)| c.bond.t63_h * num / den)
+            .map(|(num, den)| c.run.bond.t63_h * num / den)
             .collect(),
         }
     }
@@ -109,9 +109,9 @@ impl SweepKind {
     /// Set the swept value in a configuration.
     pub fn apply(self, c: &mut Config, value: f64) {
         match self {
-            Self::Pressure => c.test.precompression_pa = value,
-            Self::Saturation => c.moisture.saturation = value,
-            Self::StorageTime => c.bond.storage_time_h = value,
+            Self::Pressure => c.packing.test.precompression_pa = value,
+            Self::Saturation => c.run.moisture.saturation = value,
+            Self::StorageTime => c.run.bond.storage_time_h = value,
         }
     }
 
@@ -282,8 +282,8 @@ fn to_run(value: f64, seed: u64, r: &UctResult, bond_porosity: f64, wall: f64) -
     }
 }
 
-fn cfg_err(what: &str) -> impl Fn(hygrobond_dem::config::ConfigError) -> CliError + '_ {
-    move |e| CliError::new(format!("{what}: {}", e.0))
+fn cfg_err(what: &str) -> impl Fn(hygrobond_dem::error::DemError) -> CliError + '_ {
+    move |e| CliError::new(format!("{what}: {e}"))
 }
 
 /// One crush of a sweep from its packing: bonds from `c` on a copy of `cp`,
@@ -296,9 +296,8 @@ fn crush_point(
     seed: u64,
     pb: &ProgressBar,
 ) -> Result<(UctResult, f64), CliError> {
-    let c = merge_with_checkpoint(c, cp);
     let t0 = Instant::now();
-    let r = uct::crush_from(&c, cp.clone(), &mut Silent, t0)
+    let r = uct::crush_from(&c.run, cp.clone(), &mut Silent, t0)
         .map_err(cfg_err(&format!("{} = {value}, seed {seed}", kind.key())))?;
     pb.inc(1);
     pb.set_message(format!(
@@ -334,14 +333,16 @@ pub fn run(opts: &SweepOptions) -> Result<SweepResult, CliError> {
             "--seeds = 0 is out of range; valid: --seeds >= 1",
         ));
     }
-    let seeds: Vec<u64> = (0..opts.seeds as u64).map(|k| base.test.seed + k).collect();
+    let seeds: Vec<u64> = (0..opts.seeds as u64)
+        .map(|k| base.packing.test.seed + k)
+        .collect();
     // Every run's configuration, checked before anything runs.
     let config_of = |value: f64, seed: u64| -> Result<Config, CliError> {
         let mut c = base.clone();
         kind.apply(&mut c, value);
-        c.test.seed = seed;
+        c.packing.test.seed = seed;
         c.validate()
-            .map_err(|e| CliError::new(format!("--values: {} = {value}: {}", kind.key(), e.0)))?;
+            .map_err(|e| CliError::new(format!("--values: {} = {value}: {e}", kind.key())))?;
         Ok(c)
     };
     for &v in &values {
@@ -349,7 +350,7 @@ pub fn run(opts: &SweepOptions) -> Result<SweepResult, CliError> {
     }
     let serial = opts.parallelism == Parallelism::Serial;
     let pool_threads = match opts.parallelism {
-        Parallelism::Serial => base.numerics.threads,
+        Parallelism::Serial => base.run.numerics.threads,
         Parallelism::Threads(n) => n,
     };
     let (runs, packings) = with_threads(pool_threads, || -> Result<_, CliError> {
@@ -358,8 +359,8 @@ pub fn run(opts: &SweepOptions) -> Result<SweepResult, CliError> {
             // is the reference packing's (the configuration's pressure, same
             // seed), as section 4 takes it from a first simulation; unless
             // moisture.porosity fixes it.
-            let base_p = base.test.precompression_pa;
-            let own = base.moisture.porosity > 0.0;
+            let base_p = base.packing.test.precompression_pa;
+            let own = base.run.moisture.porosity > 0.0;
             let mut pack_jobs: Vec<(f64, u64)> = values
                 .iter()
                 .flat_map(|&v| seeds.iter().map(move |&s| (v, s)))
@@ -385,7 +386,7 @@ pub fn run(opts: &SweepOptions) -> Result<SweepResult, CliError> {
             })?;
             let bond_porosity = |s: u64| -> f64 {
                 if own {
-                    return base.moisture.porosity;
+                    return base.run.moisture.porosity;
                 }
                 let k = pack_jobs
                     .iter()
@@ -397,10 +398,10 @@ pub fn run(opts: &SweepOptions) -> Result<SweepResult, CliError> {
             let runs = map_jobs(&jobs, serial, |&i| {
                 let (v, s) = pack_jobs[i];
                 let mut c = config_of(v, s)?;
-                c.moisture.porosity = bond_porosity(s);
+                c.run.moisture.porosity = bond_porosity(s);
                 let (r, crush) = crush_point(kind, &c, &cps[i], v, s, &pb)?;
                 let wall = crush + cps[i].wall_time_s.iter().sum::<f64>();
-                Ok(to_run(v, s, &r, c.moisture.porosity, wall))
+                Ok(to_run(v, s, &r, c.run.moisture.porosity, wall))
             })?;
             pb.finish_and_clear();
             Ok((runs, pack_jobs.len()))
@@ -423,8 +424,8 @@ pub fn run(opts: &SweepOptions) -> Result<SweepResult, CliError> {
             let runs = map_jobs(&jobs, serial, |&(v, k)| {
                 let s = seeds[k];
                 let (r, crush) = crush_point(kind, &config_of(v, s)?, &cps[k], v, s, &pb)?;
-                let eps = if base.moisture.porosity > 0.0 {
-                    base.moisture.porosity
+                let eps = if base.run.moisture.porosity > 0.0 {
+                    base.run.moisture.porosity
                 } else {
                     cps[k].porosity
                 };
@@ -456,15 +457,15 @@ pub fn run(opts: &SweepOptions) -> Result<SweepResult, CliError> {
         parameter: kind.key(),
         seeds,
         fixed: FixedConditions {
-            precompression_pa: base.test.precompression_pa,
-            saturation: base.moisture.saturation,
-            storage_time_h: base.bond.storage_time_h,
-            t63_h: base.bond.t63_h,
-            sigma_max_pa: base.bond.sigma_max_pa,
-            tau_max_pa: base.bond.tau_max_pa,
-            cylinder_diameter_m: base.test.cylinder_diameter_m,
-            cylinder_height_m: base.test.cylinder_height_m,
-            particle_diameter_m: base.particles.diameter_m,
+            precompression_pa: base.packing.test.precompression_pa,
+            saturation: base.run.moisture.saturation,
+            storage_time_h: base.run.bond.storage_time_h,
+            t63_h: base.run.bond.t63_h,
+            sigma_max_pa: base.run.bond.sigma_max_pa,
+            tau_max_pa: base.run.bond.tau_max_pa,
+            cylinder_diameter_m: base.packing.test.cylinder_diameter_m,
+            cylinder_height_m: base.packing.test.cylinder_height_m,
+            particle_diameter_m: base.packing.particles.diameter_m,
         },
         points,
         runs,

@@ -3,7 +3,7 @@
 
 use crate::cli_error::CliError;
 use hygrobond_dem::config::Config;
-use hygrobond_dem::uct::{self, Checkpoint, Observer, UctResult};
+use hygrobond_dem::experiment::uct::{self, Checkpoint, Observer, UctResult};
 use hygrobond_dem::world::World;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::{Path, PathBuf};
@@ -24,12 +24,12 @@ pub struct UctOptions {
     pub quiet: bool,
 }
 
-/// Read the configuration: file, then `--set`, then `--seed`.
-pub fn load_config(
+/// The text of `--config` and the overrides of `--set` and `--seed`.
+fn sources(
     config: Option<&Path>,
     set: &[String],
     seed: Option<u64>,
-) -> Result<Config, CliError> {
+) -> Result<(Option<String>, Vec<String>), CliError> {
     let text = match config {
         Some(p) => Some(
             std::fs::read_to_string(p)
@@ -41,7 +41,17 @@ pub fn load_config(
     if let Some(s) = seed {
         overrides.push(format!("test.seed={s}"));
     }
-    Config::load(text.as_deref(), &overrides).map_err(|e| CliError::new(e.0))
+    Ok((text, overrides))
+}
+
+/// Read the configuration: file, then `--set`, then `--seed`.
+pub fn load_config(
+    config: Option<&Path>,
+    set: &[String],
+    seed: Option<u64>,
+) -> Result<Config, CliError> {
+    let (text, overrides) = sources(config, set, seed)?;
+    Ok(Config::load(text.as_deref(), &overrides)?)
 }
 
 /// Progress bars on stderr and the files of the output directory.
@@ -104,7 +114,7 @@ impl Observer for Outputs {
 
     fn snapshot(&mut self, moment: &str, world: &World) {
         if let (Some(d), true) = (&self.dir, self.vtk) {
-            let _ = hygrobond_dem::vtk::write(world, &d.join("vtk"), moment);
+            let _ = hygrobond_dem::io::vtk::write(world, &d.join("vtk"), moment);
         }
     }
 
@@ -125,31 +135,6 @@ impl Drop for Outputs {
     }
 }
 
-/// The configuration of a run from a checkpoint: the packing's sections
-/// (particles, walls, fill and geometry, time step) come from the
-/// checkpoint; moisture, bond, output, the crushing keys, the contact
-/// model and how to run (threads, orientations) from `c`, and its time step
-/// if it sets one.
-pub fn merge_with_checkpoint(c: &Config, cp: &Checkpoint) -> Config {
-    let mut m = cp.config.clone();
-    m.moisture = c.moisture;
-    m.bond = c.bond.clone();
-    m.output = c.output;
-    m.test.plate_speed_m_s = c.test.plate_speed_m_s;
-    m.test.max_strain = c.test.max_strain;
-    m.test.stop_below_peak_fraction = c.test.stop_below_peak_fraction;
-    m.numerics.local_damping_crush = c.numerics.local_damping_crush;
-    m.numerics.threads = c.numerics.threads;
-    m.numerics.track_orientation = c.numerics.track_orientation;
-    m.numerics.parallel_min_particles = c.numerics.parallel_min_particles;
-    // The YADE-comparable crush: its contact model and, if given, its time step.
-    m.numerics.contact_model = c.numerics.contact_model.clone();
-    if c.numerics.time_step_s > 0.0 {
-        m.numerics.time_step_s = c.numerics.time_step_s;
-    }
-    m
-}
-
 /// Write the force-displacement curve as CSV.
 pub fn write_curve(path: &Path, r: &UctResult) -> Result<(), CliError> {
     let err = |e: String| CliError::new(format!("{}: {e}", path.display()));
@@ -161,41 +146,40 @@ pub fn write_curve(path: &Path, r: &UctResult) -> Result<(), CliError> {
 }
 
 /// Run `hygrobond uct`; returns the result (also written to the output dir).
+/// From a checkpoint, the packing's keys come from the checkpoint and
+/// setting one (`--config`, `--set`, `--seed`) is an error naming it.
 pub fn run(opts: &UctOptions) -> Result<(UctResult, Config), CliError> {
-    let c = load_config(opts.config.as_deref(), &opts.set, opts.seed)?;
+    let started = Instant::now();
+    let checkpoint = match &opts.from_checkpoint {
+        Some(path) => {
+            let at =
+                |e: String| CliError::new(format!("--from-checkpoint {}: {e}", path.display()));
+            let text = std::fs::read_to_string(path).map_err(|e| at(e.to_string()))?;
+            Some(Checkpoint::from_json(&text).map_err(|e| at(e.to_string()))?)
+        }
+        None => None,
+    };
+    let (text, overrides) = sources(opts.config.as_deref(), &opts.set, opts.seed)?;
+    let c = match &checkpoint {
+        Some(cp) => Config::load_continuing(&cp.packing, text.as_deref(), &overrides)?,
+        None => Config::load(text.as_deref(), &overrides)?,
+    };
     let out_dir = opts
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from(format!("out/uct-seed-{}", c.test.seed)));
-    let started = Instant::now();
-    let (result, effective) = match &opts.from_checkpoint {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| CliError::new(format!("--from-checkpoint {}: {e}", path.display())))?;
-            let cp = Checkpoint::from_json(&text)
-                .map_err(|e| CliError::new(format!("--from-checkpoint {}: {e}", path.display())))?;
-            let effective = merge_with_checkpoint(&c, &cp);
-            let mut outs = Outputs::new(Some(out_dir.clone()), effective.output.vtk, opts.quiet)?;
-            let r = with_threads(effective.numerics.threads, || {
-                if let Some(dir) = &opts.export_yade {
-                    crate::export::write(dir, &effective, &cp)?;
-                }
-                uct::crush_from(&effective, cp, &mut outs, started).map_err(|e| CliError::new(e.0))
-            })?;
-            (r, effective)
+        .unwrap_or_else(|| PathBuf::from(format!("out/uct-seed-{}", c.packing.test.seed)));
+    let mut outs = Outputs::new(Some(out_dir.clone()), c.run.output.vtk, opts.quiet)?;
+    let result = with_threads(c.run.numerics.threads, || {
+        let cp = match checkpoint {
+            Some(cp) => cp,
+            None => uct::prepare_packing(&c, &mut outs)?,
+        };
+        if let Some(dir) = &opts.export_yade {
+            crate::export::write(dir, &c, &cp)?;
         }
-        None => {
-            let mut outs = Outputs::new(Some(out_dir.clone()), c.output.vtk, opts.quiet)?;
-            let r = with_threads(c.numerics.threads, || {
-                let cp = uct::prepare_packing(&c, &mut outs).map_err(|e| CliError::new(e.0))?;
-                if let Some(dir) = &opts.export_yade {
-                    crate::export::write(dir, &c, &cp)?;
-                }
-                uct::crush_from(&c, cp, &mut outs, started).map_err(|e| CliError::new(e.0))
-            })?;
-            (r, c)
-        }
-    };
+        Ok::<_, CliError>(uct::crush_from(&c.run, cp, &mut outs, started)?)
+    })?;
+    let effective = c;
     write_curve(&out_dir.join("force_displacement.csv"), &result)?;
     std::fs::write(out_dir.join("config.toml"), effective.to_toml())
         .map_err(|e| CliError::new(e.to_string()))?;

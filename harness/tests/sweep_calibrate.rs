@@ -15,10 +15,10 @@ fn small() -> Config {
 }
 
 fn with_bond(mut c: Config, sigma_max: f64, tau_max: f64, t63: f64, storage: f64) -> Config {
-    c.bond.sigma_max_pa = sigma_max;
-    c.bond.tau_max_pa = tau_max;
-    c.bond.t63_h = t63;
-    c.bond.storage_time_h = storage;
+    c.run.bond.sigma_max_pa = sigma_max;
+    c.run.bond.tau_max_pa = tau_max;
+    c.run.bond.t63_h = t63;
+    c.run.bond.storage_time_h = storage;
     c
 }
 
@@ -89,7 +89,7 @@ fn calibration_round_trip_recovers_the_parameters() {
     // than 1 % of rel_tol (the check is skipped then).
     let text = calibrate::material_toml(&cal);
     let c = Config::load(Some(&text), &[]).expect("material file loads");
-    assert_eq!(c.bond.storage_time_h, t1);
+    assert_eq!(c.run.bond.storage_time_h, t1);
     let r = uct::run(&c, &mut Silent).unwrap();
     assert!(
         (r.compressive_strength_pa / sigma1 - 1.0).abs() <= o.rel_tol,

@@ -2,6 +2,7 @@
 //! solubility of urea in water, Table 3.
 
 use crate::error::{check, Result, ValidRange};
+use crate::param::Param;
 
 /// Table 3: temperature (°C) of the urea solubility table (Meessen 2012).
 pub const SOLUBILITY_T_C: [f64; 6] = [0.0, 20.0, 40.0, 60.0, 80.0, 100.0];
@@ -14,7 +15,7 @@ pub const SOLUBILITY_G_G: [f64; 6] = [0.65, 1.07, 1.65, 2.53, 4.05, 7.40];
 /// follows between points). Outside 0-100 °C an error.
 pub fn solubility(temperature_c: f64) -> Result<f64> {
     check(
-        "temperature_c",
+        Param::TemperatureC,
         temperature_c,
         ValidRange::closed(0.0, 100.0),
     )?;
@@ -32,8 +33,12 @@ pub fn solubility(temperature_c: f64) -> Result<f64> {
 /// Crystallisation progress `1 - exp(-t_storage/t63)` (-) of (13)-(14).
 /// `storage_time_h` >= 0, `t63_h` > 0 (both in hours, only their ratio counts).
 pub fn crystallisation_progress(storage_time_h: f64, t63_h: f64) -> Result<f64> {
-    check("storage_time_h", storage_time_h, ValidRange::non_negative())?;
-    check("t63_h", t63_h, ValidRange::positive())?;
+    check(
+        Param::StorageTimeH,
+        storage_time_h,
+        ValidRange::non_negative(),
+    )?;
+    check(Param::T63H, t63_h, ValidRange::positive())?;
     // -expm1(-x) keeps full precision for short storage times.
     Ok(-libm::expm1(-storage_time_h / t63_h))
 }
@@ -48,14 +53,14 @@ pub fn bond_radius(
     solubility_g_g: f64,
 ) -> Result<f64> {
     check(
-        "liquid_bridge_radius",
+        Param::LiquidBridgeRadius,
         liquid_bridge_radius,
         ValidRange::non_negative(),
     )?;
-    check("solubility", solubility_g_g, ValidRange::positive())?;
+    check(Param::Solubility, solubility_g_g, ValidRange::positive())?;
     let progress = crystallisation_progress(storage_time_h, t63_h)?;
     crate::moisture::finite(
-        "bond_radius",
+        Param::BondRadius,
         solubility_g_g * liquid_bridge_radius * progress,
     )
 }

@@ -6,6 +6,7 @@
 
 use crate::error::{check, ErrorKind, KernelError, Result, ValidRange};
 use crate::filling::CONTACT_ANGLE_RANGE;
+use crate::param::Param;
 
 /// The two principal radii of a toroidal liquid bridge, over `dp`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,20 +29,24 @@ pub const MIN_FILLING_ANGLE_RAD: f64 = 1.0e-150;
 /// Requires `0 < beta`, `beta + delta < 90 deg`, and a geometry with
 /// `R1 > 0` and `R2 > 0` (an error names `gap_ratio` otherwise).
 pub fn radii(filling_angle_rad: f64, gap_ratio: f64, contact_angle_rad: f64) -> Result<Radii> {
-    let delta = check("contact_angle_rad", contact_angle_rad, CONTACT_ANGLE_RANGE)?;
+    let delta = check(
+        Param::ContactAngleRad,
+        contact_angle_rad,
+        CONTACT_ANGLE_RANGE,
+    )?;
     let beta = check(
-        "filling_angle_rad",
+        Param::FillingAngleRad,
         filling_angle_rad,
         ValidRange::open(MIN_FILLING_ANGLE_RAD, core::f64::consts::FRAC_PI_2 - delta),
     )?;
-    check("gap_ratio", gap_ratio, ValidRange::open(-1.0, 1.0e3))?;
+    check(Param::GapRatio, gap_ratio, ValidRange::open(-1.0, 1.0e3))?;
     let r1 = (one_minus_cos(beta) + gap_ratio) / (2.0 * libm::cos(beta + delta));
     let r2 = 0.5 * libm::sin(beta) + r1 * (libm::sin(beta + delta) - 1.0);
     // 1/R1 and 1/R2 enter (8): both must be finite too.
     if !(r1 > 0.0 && r2 > 0.0 && (1.0 / r1).is_finite() && (1.0 / r2).is_finite() && r1.is_finite())
     {
         return Err(KernelError {
-            parameter: "gap_ratio",
+            param: Param::GapRatio,
             value: gap_ratio,
             // R1 > 0 needs a/dp > cos(beta) - 1; R2 > 0 bounds it above.
             valid: ValidRange::open(libm::cos(beta) - 1.0, f64::INFINITY),
@@ -68,14 +73,14 @@ pub fn dimensionless_pressure(radii: Radii) -> f64 {
 /// from the surface tension `gamma` (N/m) and the radii in metres.
 pub fn capillary_pressure_pa(surface_tension_n_m: f64, r1_m: f64, r2_m: f64) -> Result<f64> {
     check(
-        "surface_tension_n_m",
+        Param::SurfaceTensionNM,
         surface_tension_n_m,
         ValidRange::positive(),
     )?;
-    check("r1_m", r1_m, ValidRange::positive())?;
-    check("r2_m", r2_m, ValidRange::positive())?;
+    check(Param::R1M, r1_m, ValidRange::positive())?;
+    check(Param::R2M, r2_m, ValidRange::positive())?;
     crate::moisture::finite(
-        "capillary_pressure_pa",
+        Param::CapillaryPressurePa,
         surface_tension_n_m * (1.0 / r1_m - 1.0 / r2_m),
     )
 }

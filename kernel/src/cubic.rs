@@ -9,6 +9,7 @@
 use crate::cubic_fit::{C_CHEBYSHEV, C_F_PK_MAX, C_F_PK_MIN};
 use crate::error::{check, ErrorKind, KernelError, Result, ValidRange};
 use crate::filling::CONTACT_ANGLE_RANGE;
+use crate::param::Param;
 use crate::policy::{Checked, Validity, CUBIC_CONTACT_ANGLE_VALIDITY, F_PK_VALIDITY};
 use crate::toroidal::F_PK_RANGE;
 use core::f64::consts::PI;
@@ -54,8 +55,8 @@ pub fn chebyshev_c(series: &[f64], f_pk: f64) -> f64 {
 
 /// Equations (10)-(12) at `F_pK`, with the validity policy for `F_pK`.
 pub fn coefficients(f_pk: f64, validity: Validity) -> Result<Checked<CubicCoefficients>> {
-    let f = check("f_pk", f_pk, F_PK_RANGE)?;
-    let extrapolated = validity.assess("f_pk", f, F_PK_VALIDITY)?;
+    let f = check(Param::FPk, f_pk, F_PK_RANGE)?;
+    let extrapolated = validity.assess(Param::FPk, f, F_PK_VALIDITY)?;
     Ok(Checked {
         value: CubicCoefficients {
             a: coefficient_a(f),
@@ -227,13 +228,17 @@ pub fn filling_angle(
     contact_angle_rad: f64,
     validity: Validity,
 ) -> Result<Checked<CubicRoot>> {
-    let delta = check("contact_angle_rad", contact_angle_rad, CONTACT_ANGLE_RANGE)?;
-    let off_delta = validity.assess("contact_angle_rad", delta, CUBIC_CONTACT_ANGLE_VALIDITY)?;
+    let delta = check(
+        Param::ContactAngleRad,
+        contact_angle_rad,
+        CONTACT_ANGLE_RANGE,
+    )?;
+    let off_delta = validity.assess(Param::ContactAngleRad, delta, CUBIC_CONTACT_ANGLE_VALIDITY)?;
     let coeffs = coefficients(f_pk, validity)?;
-    check("gap_ratio", gap_ratio, ValidRange::open(-1.0, 1.0e3))?;
-    let root = select_root(coeffs.value, gap_ratio).map_err(|e| match e.parameter {
-        "cubic_coefficients" => KernelError {
-            parameter: "f_pk",
+    check(Param::GapRatio, gap_ratio, ValidRange::open(-1.0, 1.0e3))?;
+    let root = select_root(coeffs.value, gap_ratio).map_err(|e| match e.param {
+        Param::CubicCoefficients => KernelError {
+            param: Param::FPk,
             value: f_pk,
             valid: F_PK_VALIDITY,
             ..e
@@ -252,7 +257,7 @@ pub fn select_root(k: CubicCoefficients, gap_ratio: f64) -> Result<CubicRoot> {
     // A cubic without a maximum at positive angles has no stable branch
     // (needs C > 0 and B^2 > 3AC); reported by its C.
     let no_branch = KernelError {
-        parameter: "cubic_coefficients",
+        param: Param::CubicCoefficients,
         value: k.c,
         valid: ValidRange::positive(),
         kind: ErrorKind::OutOfRange,
@@ -268,7 +273,7 @@ pub fn select_root(k: CubicCoefficients, gap_ratio: f64) -> Result<CubicRoot> {
     }
     if gap_ratio < end {
         return Err(KernelError {
-            parameter: "gap_ratio",
+            param: Param::GapRatio,
             value: gap_ratio,
             valid: ValidRange::closed(end, rupture),
             kind: ErrorKind::OutOfRange,

@@ -1,6 +1,7 @@
 //! Typed errors: every rejected input names the parameter, its value and the
 //! valid range. No function of this crate panics or returns NaN.
 
+use crate::param::Param;
 use core::fmt;
 
 /// A closed or open interval that an input must lie in.
@@ -112,8 +113,9 @@ pub enum ErrorKind {
 /// An input that a kernel function rejects.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KernelError {
-    /// Name of the offending parameter, as in the function's signature.
-    pub parameter: &'static str,
+    /// The offending parameter ([`Param::name`] is its name in the
+    /// function's signature).
+    pub param: Param,
     /// The value that was given (or derived, for derived groups like `f_pk`).
     pub value: f64,
     /// The range the value must lie in.
@@ -127,8 +129,9 @@ impl fmt::Display for KernelError {
             ErrorKind::OutOfRange => "is out of range",
             ErrorKind::OutsideModelValidity => "is outside the model's validity range",
         };
-        write!(f, "{} = {} {what}; valid: ", self.parameter, self.value)?;
-        self.valid.describe(self.parameter, f)
+        let name = self.param.name();
+        write!(f, "{name} = {} {what}; valid: ", self.value)?;
+        self.valid.describe(name, f)
     }
 }
 
@@ -136,12 +139,12 @@ impl fmt::Display for KernelError {
 pub type Result<T> = core::result::Result<T, KernelError>;
 
 /// Reject `value` unless it lies in `valid` (NaN and infinities never do).
-pub fn check(parameter: &'static str, value: f64, valid: ValidRange) -> Result<f64> {
+pub fn check(param: Param, value: f64, valid: ValidRange) -> Result<f64> {
     if valid.contains(value) {
         Ok(value)
     } else {
         Err(KernelError {
-            parameter,
+            param,
             value,
             valid,
             kind: ErrorKind::OutOfRange,

@@ -2,6 +2,7 @@
 //! Weigert & Ripperger (1999).
 
 use crate::error::{check, ErrorKind, KernelError, Result, ValidRange};
+use crate::param::Param;
 use crate::policy::{Checked, Validity, SATURATION_VALIDITY};
 
 /// Equation (3): gap correction `C_a = 1 + 6 a/dp` (-).
@@ -37,21 +38,33 @@ pub fn mean_filling_angle(
     gap_ratio_for_ca: Option<f64>,
     validity: Validity,
 ) -> Result<Checked<f64>> {
-    check("saturation", saturation, ValidRange::open_closed(0.0, 1.0))?;
-    check("porosity", porosity, ValidRange::open(0.0, 1.0))?;
-    check("contact_angle_rad", contact_angle_rad, CONTACT_ANGLE_RANGE)?;
+    check(
+        Param::Saturation,
+        saturation,
+        ValidRange::open_closed(0.0, 1.0),
+    )?;
+    check(Param::Porosity, porosity, ValidRange::open(0.0, 1.0))?;
+    check(
+        Param::ContactAngleRad,
+        contact_angle_rad,
+        CONTACT_ANGLE_RANGE,
+    )?;
     let c_a = match gap_ratio_for_ca {
         None => 1.0,
-        Some(g) => gap_correction(check("gap_ratio", g, ValidRange::open(-1.0 / 6.0, 1.0e3))?),
+        Some(g) => gap_correction(check(
+            Param::GapRatio,
+            g,
+            ValidRange::open(-1.0 / 6.0, 1.0e3),
+        )?),
     };
-    let extrapolated = validity.assess("saturation", saturation, SATURATION_VALIDITY)?;
+    let extrapolated = validity.assess(Param::Saturation, saturation, SATURATION_VALIDITY)?;
     let c_delta = contact_angle_correction(contact_angle_rad);
     let group = porosity * porosity / (1.0 - porosity) / 0.36 / c_a / c_delta;
     let bracket = saturation * group;
     if !(bracket <= 1.0) {
         // sin(beta_bar) would exceed 1: name the saturation and its bound.
         return Err(KernelError {
-            parameter: "saturation",
+            param: Param::Saturation,
             value: saturation,
             valid: ValidRange::open_closed(0.0, 1.0 / group),
             kind: ErrorKind::OutOfRange,

@@ -5,7 +5,7 @@
 //! 432-438, as pure functions of SI values (dimensionless groups `a/dp`,
 //! `F_pK` where the paper uses them). `no_std`, no heap allocation, no
 //! `unsafe`, no panics: every fallible function returns a [`Result`] whose
-//! [`KernelError`] names the parameter, its value and the valid range.
+//! [`KernelError`] names the parameter (a [`Param`]), its value and the valid range.
 //!
 //! | Equation | Function |
 //! |---|---|
@@ -41,6 +41,7 @@ pub mod error;
 pub mod filling;
 mod interp;
 pub mod moisture;
+pub mod param;
 pub mod policy;
 mod roots;
 pub mod sizing;
@@ -49,4 +50,5 @@ pub mod toroidal;
 pub mod water;
 
 pub use error::{ErrorKind, KernelError, Result, ValidRange};
+pub use param::Param;
 pub use policy::{Checked, Validity};

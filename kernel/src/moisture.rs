@@ -2,6 +2,7 @@
 //! isotherm of Table 4.
 
 use crate::error::{check, ErrorKind, KernelError, Result, ValidRange};
+use crate::param::Param;
 
 /// Equation (1): liquid saturation `S = V_liquid / V_pores = V_liquid / (eps V_total)`.
 ///
@@ -12,27 +13,38 @@ pub fn saturation_from_volumes(
     total_volume_m3: f64,
 ) -> Result<f64> {
     check(
-        "liquid_volume_m3",
+        Param::LiquidVolumeM3,
         liquid_volume_m3,
         ValidRange::non_negative(),
     )?;
-    check("porosity", porosity, ValidRange::open(0.0, 1.0))?;
-    check("total_volume_m3", total_volume_m3, ValidRange::positive())?;
+    check(Param::Porosity, porosity, ValidRange::open(0.0, 1.0))?;
+    check(
+        Param::TotalVolumeM3,
+        total_volume_m3,
+        ValidRange::positive(),
+    )?;
     finite(
-        "saturation",
+        Param::Saturation,
         liquid_volume_m3 / (porosity * total_volume_m3),
     )
 }
 
 /// Equation (15): mass-based moisture content `X = m_liquid / m_particle,dry` (-).
 pub fn moisture_content(liquid_mass_kg: f64, dry_particle_mass_kg: f64) -> Result<f64> {
-    check("liquid_mass_kg", liquid_mass_kg, ValidRange::non_negative())?;
     check(
-        "dry_particle_mass_kg",
+        Param::LiquidMassKg,
+        liquid_mass_kg,
+        ValidRange::non_negative(),
+    )?;
+    check(
+        Param::DryParticleMassKg,
         dry_particle_mass_kg,
         ValidRange::positive(),
     )?;
-    finite("moisture_content", liquid_mass_kg / dry_particle_mass_kg)
+    finite(
+        Param::MoistureContent,
+        liquid_mass_kg / dry_particle_mass_kg,
+    )
 }
 
 /// Equation (16): saturation from moisture content,
@@ -47,23 +59,23 @@ pub fn saturation_from_moisture(
     liquid_density_kg_m3: f64,
 ) -> Result<f64> {
     check(
-        "moisture_content",
+        Param::MoistureContent,
         moisture_content,
         ValidRange::non_negative(),
     )?;
-    check("porosity", porosity, ValidRange::open(0.0, 1.0))?;
+    check(Param::Porosity, porosity, ValidRange::open(0.0, 1.0))?;
     check(
-        "particle_density_kg_m3",
+        Param::ParticleDensityKgM3,
         particle_density_kg_m3,
         ValidRange::positive(),
     )?;
     check(
-        "liquid_density_kg_m3",
+        Param::LiquidDensityKgM3,
         liquid_density_kg_m3,
         ValidRange::positive(),
     )?;
     finite(
-        "saturation",
+        Param::Saturation,
         moisture_content * (1.0 - porosity) / porosity * particle_density_kg_m3
             / liquid_density_kg_m3,
     )
@@ -80,7 +92,7 @@ pub const SORPTION_X_PCT: [f64; 6] = [0.09, 0.11, 0.11, 0.67, 49.37, 58.50];
 /// `RH` outside 12-97 % is an error, never an extrapolation.
 pub fn sorption_moisture_content(relative_humidity_pct: f64) -> Result<f64> {
     let valid = ValidRange::closed(SORPTION_RH_PCT[0], SORPTION_RH_PCT[5]);
-    check("relative_humidity_pct", relative_humidity_pct, valid)?;
+    check(Param::RelativeHumidityPct, relative_humidity_pct, valid)?;
     let x_pct =
         crate::interp::piecewise_linear(&SORPTION_RH_PCT, &SORPTION_X_PCT, relative_humidity_pct);
     Ok(x_pct / 100.0)
@@ -88,12 +100,12 @@ pub fn sorption_moisture_content(relative_humidity_pct: f64) -> Result<f64> {
 
 /// Turn an overflow (huge but individually valid inputs) into an error
 /// rather than an infinite result.
-pub(crate) fn finite(parameter: &'static str, value: f64) -> Result<f64> {
+pub(crate) fn finite(param: Param, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
         Err(KernelError {
-            parameter,
+            param,
             value,
             valid: ValidRange::open(f64::NEG_INFINITY, f64::INFINITY),
             kind: ErrorKind::OutOfRange,

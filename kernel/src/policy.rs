@@ -7,6 +7,7 @@
 //! (the cubic carries no dependence on `delta`).
 
 use crate::error::{ErrorKind, KernelError, Result, ValidRange};
+use crate::param::Param;
 
 /// Saturation range of the model, section 2.1 of the paper.
 pub const SATURATION_VALIDITY: ValidRange = ValidRange::closed(0.05, 0.3);
@@ -45,14 +46,14 @@ impl<T> Checked<T> {
 impl Validity {
     /// `Ok(false)` inside `valid`, `Ok(true)` outside under `Permissive`,
     /// an error outside under `Strict`.
-    pub fn assess(self, parameter: &'static str, value: f64, valid: ValidRange) -> Result<bool> {
+    pub fn assess(self, param: Param, value: f64, valid: ValidRange) -> Result<bool> {
         if valid.contains(value) {
             return Ok(false);
         }
         match self {
             Validity::Permissive => Ok(true),
             Validity::Strict => Err(KernelError {
-                parameter,
+                param,
                 value,
                 valid,
                 kind: ErrorKind::OutsideModelValidity,

@@ -6,6 +6,7 @@
 use crate::capillary::{bulk_pressure, radii};
 use crate::error::{check, Result, ValidRange};
 use crate::filling::mean_filling_angle;
+use crate::param::Param;
 use crate::policy::{Checked, Validity};
 use crate::toroidal::{self, Rupture};
 
@@ -116,7 +117,7 @@ impl BondSizer {
         match self.inputs.method {
             FillingAngleMethod::ExactToroidal => {
                 check(
-                    "gap_ratio",
+                    Param::GapRatio,
                     gap_ratio,
                     ValidRange::open(toroidal::min_gap_ratio(d), 1.0e3),
                 )?;

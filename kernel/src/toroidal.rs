@@ -14,6 +14,7 @@
 use crate::capillary::{dimensionless_pressure, one_minus_cos, radii, Radii};
 use crate::error::{check, Result, ValidRange};
 use crate::filling::CONTACT_ANGLE_RANGE;
+use crate::param::Param;
 use crate::roots::brent;
 use core::f64::consts::{FRAC_PI_2, PI};
 
@@ -52,8 +53,12 @@ fn isobar(f_pk: f64, beta: f64, delta: f64) -> (f64, f64) {
 }
 
 fn check_pressure_and_angle(f_pk: f64, contact_angle_rad: f64) -> Result<(f64, f64)> {
-    let f = check("f_pk", f_pk, F_PK_RANGE)?;
-    let d = check("contact_angle_rad", contact_angle_rad, CONTACT_ANGLE_RANGE)?;
+    let f = check(Param::FPk, f_pk, F_PK_RANGE)?;
+    let d = check(
+        Param::ContactAngleRad,
+        contact_angle_rad,
+        CONTACT_ANGLE_RANGE,
+    )?;
     Ok((f, d))
 }
 
@@ -62,7 +67,7 @@ fn check_pressure_and_angle(f_pk: f64, contact_angle_rad: f64) -> Result<(f64, f
 pub fn isobar_gap_ratio(f_pk: f64, filling_angle_rad: f64, contact_angle_rad: f64) -> Result<f64> {
     let (f, d) = check_pressure_and_angle(f_pk, contact_angle_rad)?;
     let beta = check(
-        "filling_angle_rad",
+        Param::FillingAngleRad,
         filling_angle_rad,
         ValidRange::open_closed(0.0, FRAC_PI_2 - d),
     )?;
@@ -111,7 +116,7 @@ pub fn filling_angle(f_pk: f64, gap_ratio: f64, contact_angle_rad: f64) -> Resul
     let (f, d) = check_pressure_and_angle(f_pk, contact_angle_rad)?;
     let rup = rupture_unchecked(f, d);
     let s_min = min_gap_ratio(d);
-    check("gap_ratio", gap_ratio, ValidRange::open(s_min, 1.0e3))?;
+    check(Param::GapRatio, gap_ratio, ValidRange::open(s_min, 1.0e3))?;
     Ok(filling_angle_on_branch(f, gap_ratio, d, rup))
 }
 

@@ -3,6 +3,7 @@
 //! Valid from 0.01 °C to the critical point; here 0-100 °C.
 
 use crate::error::{check, Result, ValidRange};
+use crate::param::Param;
 
 /// Critical temperature of water (K), IAPWS.
 const T_CRIT_K: f64 = 647.096;
@@ -11,7 +12,7 @@ const RHO_CRIT: f64 = 322.0;
 const TEMPERATURE_RANGE: ValidRange = ValidRange::closed(0.0, 100.0);
 
 fn tau(temperature_c: f64) -> Result<f64> {
-    let t = check("temperature_c", temperature_c, TEMPERATURE_RANGE)?;
+    let t = check(Param::TemperatureC, temperature_c, TEMPERATURE_RANGE)?;
     Ok(1.0 - (t + 273.15) / T_CRIT_K)
 }
 

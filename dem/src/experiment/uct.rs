@@ -1,0 +1,305 @@
+//! The paper's verification experiment (section 5): the uniaxial
+//! (unconfined) compression test of a caked sample.
+//!
+//! Phases: fill the cylinder without overlaps; settle under gravity; pre-
+//! compress with the top plate to the target pressure and hold until the
+//! kinetic energy has died down (checkpoint here); measure the porosity;
+//! create the bonds (`t_create`), each sized by the kernel from its own gap,
+//! the saturation and the storage time; lift the plate; remove the
+//! cylinder; crush at constant plate speed. The compressive strength is the
+//! peak plate force over the cross-section.
+
+pub use super::checkpoint::{particle_count, prepare_packing, Checkpoint, Rig};
+pub use crate::bonding::{create_bonds, BondSummary};
+
+use crate::bond::BondLaw;
+use crate::config::{BondModel, Config, PackingConfig, RunConfig};
+use crate::error::DemError;
+use crate::particles::Vec3;
+use crate::timestep;
+use crate::walls::WallMotion;
+use crate::world::World;
+use serde::Serialize;
+use std::time::Instant;
+
+/// Receives progress and the moments worth saving; the command line draws
+/// progress bars and writes files, tests ignore them.
+pub trait Observer {
+    /// A phase starts; `budget` is its step limit.
+    fn phase(&mut self, _name: &str, _budget: u64) {}
+    /// Steps done in the current phase, with a short status.
+    fn progress(&mut self, _steps: u64, _status: &str) {}
+    /// A moment of the test (`settled`, `precompressed`, `bonded`, `peak`, `end`).
+    fn snapshot(&mut self, _moment: &str, _world: &World) {}
+    /// The state after pre-compression, from which later runs can start.
+    fn checkpoint(&mut self, _checkpoint: &Checkpoint) {}
+}
+
+/// An observer that does nothing.
+pub struct Silent;
+impl Observer for Silent {}
+
+/// One row of the force-displacement curve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CurvePoint {
+    pub step: u64,
+    pub time_s: f64,
+    pub plate_displacement_m: f64,
+    pub plate_force_n: f64,
+    pub stress_pa: f64,
+    pub bonds_intact: u64,
+    pub bonds_broken_tensile: u64,
+    pub bonds_broken_shear: u64,
+    pub kinetic_energy_j: f64,
+}
+
+/// Results of one compression test.
+#[derive(Debug, Clone, Serialize)]
+pub struct UctResult {
+    pub compressive_strength_pa: f64,
+    pub peak_force_n: f64,
+    pub displacement_at_peak_m: f64,
+    pub porosity: f64,
+    pub sample_height_m: f64,
+    pub particles: usize,
+    pub bonds_created: u64,
+    pub bonds_broken_tensile: u64,
+    pub bonds_broken_shear: u64,
+    /// Liquid-volume check: toroidal bridge volumes at t_create over the pore volume.
+    pub saturation_recovered: f64,
+    pub saturation_input: f64,
+    pub f_pk: f64,
+    pub mean_filling_angle_deg: f64,
+    pub rupture_gap_ratio: f64,
+    pub mean_bond_radius_over_dp: f64,
+    /// Inertial number of the crush at the peak, `(v/H) d sqrt(rho/sigma_c)`.
+    pub inertial_number: f64,
+    pub steps: u64,
+    pub time_step_s: f64,
+    pub wall_time_s: f64,
+    pub settled: bool,
+    /// Spheres removed at the rim before pre-compression.
+    pub struck_off: usize,
+    pub extrapolated: bool,
+    pub phase_wall_time_s: PhaseTimes,
+    #[serde(skip)]
+    pub curve: Vec<CurvePoint>,
+}
+
+#[derive(Debug, Clone, Copy, Default, Serialize)]
+pub struct PhaseTimes {
+    pub fill_and_settle: f64,
+    pub precompression: f64,
+    pub bonds: f64,
+    pub crush: f64,
+}
+
+/// The cross-section of the sample (m^2).
+pub(super) fn area(c: &PackingConfig) -> f64 {
+    std::f64::consts::PI * (0.5 * c.test.cylinder_diameter_m).powi(2)
+}
+
+pub(super) fn mean_speed(w: &World) -> f64 {
+    let p = &w.particles;
+    if p.is_empty() {
+        return 0.0;
+    }
+    p.vel.iter().map(|v| v.norm()).sum::<f64>() / p.len() as f64
+}
+
+pub(super) fn plate_z(w: &World, rig: &Rig) -> f64 {
+    w.walls[rig.plate].plane_point().map(|p| p.z).unwrap_or(0.0)
+}
+
+/// The bond law of a run.
+pub fn bond_law(run: &RunConfig) -> BondLaw {
+    let b = &run.bond;
+    match b.model {
+        BondModel::YadeCohesive => BondLaw::YadeCohesive {
+            sigma_max: b.sigma_max_pa,
+            tau_max: b.tau_max_pa,
+            ks_over_kn: b.yade_ks_over_kn,
+        },
+        BondModel::Parallel => BondLaw::Parallel {
+            sigma_max: b.sigma_max_pa,
+            tau_max: b.tau_max_pa,
+        },
+    }
+}
+
+/// Bonds, unloading, mould removal and crushing, from a checkpoint: what
+/// made the packing comes from the checkpoint, what the run does from `run`.
+pub fn crush_from(
+    run: &RunConfig,
+    cp: Checkpoint,
+    obs: &mut dyn Observer,
+    started: Instant,
+) -> Result<UctResult, DemError> {
+    let c = &Config {
+        packing: cp.packing,
+        run: *run,
+    };
+    let mut times = PhaseTimes {
+        fill_and_settle: cp.wall_time_s[0],
+        precompression: cp.wall_time_s[1],
+        ..Default::default()
+    };
+    let rig = cp.rig;
+    let cp_settled = cp.settled;
+    let struck_off = cp.struck_off;
+    let mut world = cp.world;
+    // How to run, not what: from the configuration of this run.
+    world.track_orientation = run.numerics.track_orientation;
+    world.parallel_min_particles = run.numerics.parallel_min_particles;
+    let model = run.contact_model();
+    if world.contact_model != model {
+        // A checkpoint continued with another contact model: its histories
+        // mean something else, so every contact starts afresh.
+        world.contact_model = model;
+        world.clear_contact_histories();
+    }
+    let t_bonds = Instant::now();
+    let summary = create_bonds(c, &world, cp.porosity)?;
+    let pore_volume = cp.porosity * area(&c.packing) * cp.sample_height_m;
+    let n_bonds = summary.bonds.len();
+    let mean_rb = summary.bonds.iter().map(|b| b.radius).sum::<f64>() / n_bonds.max(1) as f64;
+    let law = bond_law(run);
+    let mut bonds = summary.bonds;
+    if law.replaces_contact() {
+        // YADE-comparable law: an overlapping pair keeps its contact force
+        // (u_np = 0, as YADE's Ip2 makes it), a gap bond starts force-free
+        // (u_np = its initial u_n); docs/yade-packing-comparison.md.
+        bonds.iter_mut().for_each(|b| b.unp = b.unp.min(0.0));
+    }
+    world.set_bonds(bonds, law);
+    let n = &run.numerics;
+    if n.time_step_s > 0.0 {
+        world.set_time_step(n.time_step_s);
+    } else {
+        let dt = world.settings.dt.min(timestep::critical(
+            &world,
+            n.time_step_safety,
+            n.spring_time_step_safety,
+        ));
+        world.set_time_step(dt);
+    }
+    obs.snapshot("bonded", &world);
+    times.bonds = t_bonds.elapsed().as_secs_f64();
+
+    // Unload: lift the plate until it is free; then remove the mould.
+    let t_crush = Instant::now();
+    let dt = world.settings.dt;
+    let v = run.crush.plate_speed_m_s;
+    world.settings.local_damping = n.local_damping_crush;
+    world.walls[rig.plate].motion = WallMotion::Velocity {
+        velocity: Vec3::new(0.0, 0.0, v),
+    };
+    world.walls[rig.plate].velocity = Vec3::new(0.0, 0.0, v);
+    let budget = (0.5 * cp.sample_height_m / v / dt) as u64 + 10;
+    obs.phase("unload", budget);
+    for k in 0..budget {
+        world.step();
+        if world.walls[rig.plate].normal_load() == 0.0 && world.walls[rig.plate].stiffness == 0.0 {
+            break;
+        }
+        if k % 500 == 0 {
+            obs.progress(k, "lifting the plate");
+        }
+    }
+    world.walls[rig.cylinder].active = false;
+
+    // Crush at constant speed.
+    world.walls[rig.plate].motion = WallMotion::Velocity {
+        velocity: Vec3::new(0.0, 0.0, -v),
+    };
+    world.walls[rig.plate].velocity = Vec3::new(0.0, 0.0, -v);
+    let z0 = plate_z(&world, &rig);
+    let height = cp.sample_height_m;
+    let budget = ((run.crush.max_strain * height + (z0 - height).max(0.0)) / v / dt) as u64 + 1;
+    obs.phase("crush", budget);
+    let a = area(&c.packing);
+    let mut curve = Vec::new();
+    let (mut peak, mut peak_disp) = (0.0f64, 0.0f64);
+    let mut peak_world_saved = false;
+    for k in 0..budget {
+        world.step();
+        let disp = z0 - plate_z(&world, &rig);
+        let force = world.walls[rig.plate].normal_load();
+        if force > peak {
+            peak = force;
+            peak_disp = disp;
+            peak_world_saved = false;
+        }
+        if k % run.output.record_every_steps == 0 {
+            let intact = world.bonds.iter().filter(|b| b.state.is_intact()).count() as u64;
+            curve.push(CurvePoint {
+                step: world.steps,
+                time_s: world.time,
+                plate_displacement_m: disp,
+                plate_force_n: force,
+                stress_pa: force / a,
+                bonds_intact: intact,
+                bonds_broken_tensile: world.bond_counts.broken_tensile,
+                bonds_broken_shear: world.bond_counts.broken_shear,
+                kinetic_energy_j: world.particles.kinetic_energy(),
+            });
+            obs.progress(
+                k,
+                &format!("stress {:.0} Pa, peak {:.0} Pa", force / a, peak / a),
+            );
+            // Past the peak: stop once the force has fallen far enough.
+            if peak > 0.0 && !peak_world_saved && force < 0.9 * peak {
+                obs.snapshot("peak", &world);
+                peak_world_saved = true;
+            }
+            if peak > 0.0
+                && force < run.crush.stop_below_peak_fraction * peak
+                && disp > peak_disp + 0.01 * height
+            {
+                break;
+            }
+        }
+    }
+    obs.snapshot("end", &world);
+    times.crush = t_crush.elapsed().as_secs_f64();
+    let strength = peak / a;
+    let d = c.packing.particles.diameter_m;
+    let inertial = if strength > 0.0 {
+        v / height * d * (c.packing.particles.density_kg_m3 / strength).sqrt()
+    } else {
+        f64::INFINITY
+    };
+    Ok(UctResult {
+        compressive_strength_pa: strength,
+        peak_force_n: peak,
+        displacement_at_peak_m: peak_disp,
+        porosity: cp.porosity,
+        sample_height_m: height,
+        particles: world.particles.len(),
+        bonds_created: n_bonds as u64,
+        bonds_broken_tensile: world.bond_counts.broken_tensile,
+        bonds_broken_shear: world.bond_counts.broken_shear,
+        saturation_recovered: summary.liquid_volume_m3 / pore_volume,
+        saturation_input: run.moisture.saturation,
+        f_pk: summary.sizer.f_pk,
+        mean_filling_angle_deg: summary.sizer.mean_filling_angle_rad.to_degrees(),
+        rupture_gap_ratio: summary.sizer.rupture_gap_ratio,
+        mean_bond_radius_over_dp: mean_rb / d,
+        inertial_number: inertial,
+        steps: world.steps,
+        time_step_s: world.settings.dt,
+        wall_time_s: started.elapsed().as_secs_f64(),
+        settled: cp_settled,
+        struck_off,
+        extrapolated: summary.sizer.extrapolated,
+        phase_wall_time_s: times,
+        curve,
+    })
+}
+
+/// The whole test from a configuration.
+pub fn run(c: &Config, obs: &mut dyn Observer) -> Result<UctResult, DemError> {
+    let started = Instant::now();
+    let cp = prepare_packing(c, obs)?;
+    crush_from(&c.run, cp, obs, started)
+}
