@@ -12,7 +12,7 @@ use hygrobond_dem::config::Config;
 use hygrobond_dem::contact::ContactModel;
 use hygrobond_dem::material::Material;
 use hygrobond_dem::packing::{bond_with_defaults, settle_block, tiled_world, Block};
-use hygrobond_dem::uct;
+use hygrobond_dem::bonding;
 use hygrobond_dem::world::World;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -133,11 +133,11 @@ fn bench_step(c: &mut Criterion) {
 fn bench_create_bonds(c: &mut Criterion) {
     let w = tiled_world(&block(), 5, 2, urea(), ContactModel::hertz_mindlin());
     let cfg = Config::default();
-    let bonds = uct::create_bonds(&cfg, &w, 0.42).unwrap().bonds.len();
+    let bonds = bonding::create_bonds(&cfg, &w, 0.42).unwrap().bonds.len();
     let mut group = c.benchmark_group("create_bonds");
     group.throughput(Throughput::Elements(bonds as u64));
     group.bench_function(format!("N={}/bonds={bonds}", w.particles.len()), |b| {
-        b.iter(|| uct::create_bonds(&cfg, &w, 0.42).unwrap())
+        b.iter(|| bonding::create_bonds(&cfg, &w, 0.42).unwrap())
     });
     group.finish();
 }

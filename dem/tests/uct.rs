@@ -2,7 +2,7 @@
 //! and the trends of the default case.
 
 use hygrobond_dem::config::Config;
-use hygrobond_dem::uct::{self, Silent, UctResult};
+use hygrobond_dem::experiment::uct::{self, Silent, UctResult};
 use std::time::Instant;
 
 fn small(extra: &[&str]) -> Config {
@@ -64,7 +64,7 @@ fn run_from_a_checkpoint_equals_the_full_run() {
     let cp = uct::prepare_packing(&c, &mut Silent).unwrap();
     // Through the file format, as `--from-checkpoint` reads it.
     let restored = uct::Checkpoint::from_json(&cp.to_json()).unwrap();
-    let resumed = uct::crush_from(&c, restored, &mut Silent, Instant::now()).unwrap();
+    let resumed = uct::crush_from(&c.run, restored, &mut Silent, Instant::now()).unwrap();
     assert_identical(&full, &resumed);
 }
 
@@ -72,13 +72,13 @@ fn run_from_a_checkpoint_equals_the_full_run() {
 fn extremely_weak_bonds_behave_like_no_bonds() {
     let bonded = small(&[]);
     let cp = uct::prepare_packing(&bonded, &mut Silent).unwrap();
-    let strong = uct::crush_from(&bonded, cp.clone(), &mut Silent, Instant::now()).unwrap();
+    let strong = uct::crush_from(&bonded.run, cp.clone(), &mut Silent, Instant::now()).unwrap();
     // 1e-6 Pa: a bond breaks at the first nanometre of relative motion.
     let weak_cfg = small(&["bond.sigma_max_pa=1e-6", "bond.tau_max_pa=1e-6"]);
-    let weak = uct::crush_from(&weak_cfg, cp.clone(), &mut Silent, Instant::now()).unwrap();
+    let weak = uct::crush_from(&weak_cfg.run, cp.clone(), &mut Silent, Instant::now()).unwrap();
     // No storage time: no solid, so no bonds at all.
     let none_cfg = small(&["bond.storage_time_h=0"]);
-    let none = uct::crush_from(&none_cfg, cp, &mut Silent, Instant::now()).unwrap();
+    let none = uct::crush_from(&none_cfg.run, cp, &mut Silent, Instant::now()).unwrap();
     assert_eq!(none.bonds_created, 0);
     assert_eq!(
         weak.bonds_broken_tensile + weak.bonds_broken_shear,
@@ -109,7 +109,7 @@ fn default_case_strength_rises_with_saturation_and_storage_time() {
         let mut s: Vec<String> = vec!["output.vtk=false".into()];
         s.extend(set.iter().map(|x| x.to_string()));
         let c = Config::load(None, &s).unwrap();
-        let r = uct::crush_from(&c, cp.clone(), &mut Silent, Instant::now()).unwrap();
+        let r = uct::crush_from(&c.run, cp.clone(), &mut Silent, Instant::now()).unwrap();
         assert!(r.compressive_strength_pa.is_finite() && r.compressive_strength_pa > 0.0);
         r.compressive_strength_pa
     };

@@ -5,7 +5,7 @@
 use hygrobond::calibrate::{self, CalibrateOptions, Conditions};
 use hygrobond::sweep::{self, Parallelism, SweepKind, SweepOptions};
 use hygrobond_dem::config::Config;
-use hygrobond_dem::uct::{self, Silent};
+use hygrobond_dem::experiment::uct::{self, Silent};
 use std::time::Instant;
 
 fn small() -> Config {
@@ -34,11 +34,11 @@ fn calibration_round_trip_recovers_the_parameters() {
     let base = small();
     let truth = with_bond(base.clone(), sigma_max, sigma_max, t63, t1);
     let cp = uct::prepare_packing(&truth, &mut Silent).unwrap();
-    let sigma1 = uct::crush_from(&truth, cp.clone(), &mut Silent, Instant::now())
+    let sigma1 = uct::crush_from(&truth.run, cp.clone(), &mut Silent, Instant::now())
         .unwrap()
         .compressive_strength_pa;
     let test2 = with_bond(base.clone(), sigma_max, sigma_max, t63, t2);
-    let sigma2 = uct::crush_from(&test2, cp, &mut Silent, Instant::now())
+    let sigma2 = uct::crush_from(&test2.run, cp, &mut Silent, Instant::now())
         .unwrap()
         .compressive_strength_pa;
     assert!(sigma2 < sigma1, "{sigma2} {sigma1}");
