@@ -8,11 +8,11 @@
 //! Memory figures go to stdout and `target/criterion/memory_per_particle.csv`.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
+use hygrobond_dem::bonding;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::contact::ContactModel;
 use hygrobond_dem::material::Material;
 use hygrobond_dem::packing::{bond_with_defaults, settle_block, tiled_world, Block};
-use hygrobond_dem::bonding;
 use hygrobond_dem::world::World;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
