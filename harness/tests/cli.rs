@@ -345,3 +345,92 @@ fn help_documents_units() {
         assert!(text.contains(needle), "bond help lacks {needle}");
     }
 }
+
+/// A run from a checkpoint refuses the packing's keys (from --set, --seed
+/// or --config), naming the key and the checkpoint's value, and takes the
+/// run's keys.
+#[test]
+fn a_checkpoint_run_refuses_packing_keys() {
+    let dir = std::env::temp_dir().join(format!("hygrobond-cli-cp-{}", std::process::id()));
+    let small = concat!(env!("CARGO_MANIFEST_DIR"), "/../configs/small.toml");
+    let out = dir.join("packing");
+    let made = run(&[
+        "uct",
+        "--config",
+        small,
+        "--set",
+        "test.max_strain=0.001",
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        made.status.success(),
+        "{}",
+        String::from_utf8_lossy(&made.stderr)
+    );
+    let cp = out.join("checkpoint_precompressed.json");
+    let cp = cp.to_str().unwrap();
+    let crush = dir.join("crush");
+    let crush = crush.to_str().unwrap();
+    rejects(
+        &[
+            "uct",
+            "--from-checkpoint",
+            cp,
+            "--set",
+            "test.cylinder_height_m=0.04",
+            "--quiet",
+            "--out",
+            crush,
+        ],
+        "test.cylinder_height_m is a key of the packing",
+    );
+    rejects(
+        &[
+            "uct",
+            "--from-checkpoint",
+            cp,
+            "--seed",
+            "2",
+            "--quiet",
+            "--out",
+            crush,
+        ],
+        "test.seed = 1 there",
+    );
+    // The file that made the packing sets packing keys: refused too.
+    rejects(
+        &[
+            "uct",
+            "--from-checkpoint",
+            cp,
+            "--config",
+            small,
+            "--quiet",
+            "--out",
+            crush,
+        ],
+        "is a key of the packing",
+    );
+    let ok = run(&[
+        "uct",
+        "--from-checkpoint",
+        cp,
+        "--set",
+        "test.max_strain=0.001",
+        "--set",
+        "moisture.porosity=0.48",
+        "--set",
+        "output.vtk=false",
+        "--quiet",
+        "--out",
+        crush,
+    ]);
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
