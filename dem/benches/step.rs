@@ -8,11 +8,11 @@
 //! Memory figures go to stdout and `target/criterion/memory_per_particle.csv`.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
+use hygrobond_dem::bonding;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::contact::ContactModel;
 use hygrobond_dem::material::Material;
 use hygrobond_dem::packing::{bond_with_defaults, settle_block, tiled_world, Block};
-use hygrobond_dem::uct;
 use hygrobond_dem::world::World;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -60,7 +60,7 @@ fn world(block: &Block, n: usize, bonds: bool) -> World {
     w.parallel_min_particles = 0;
     if bonds {
         let c = Config::default();
-        bond_with_defaults(&mut w, 0.42, c.bond.sigma_max_pa, c.bond.tau_max_pa);
+        bond_with_defaults(&mut w, 0.42, c.run.bond.sigma_max_pa, c.run.bond.tau_max_pa);
         let dt = w
             .settings
             .dt
@@ -133,11 +133,11 @@ fn bench_step(c: &mut Criterion) {
 fn bench_create_bonds(c: &mut Criterion) {
     let w = tiled_world(&block(), 5, 2, urea(), ContactModel::hertz_mindlin());
     let cfg = Config::default();
-    let bonds = uct::create_bonds(&cfg, &w, 0.42).unwrap().bonds.len();
+    let bonds = bonding::create_bonds(&cfg, &w, 0.42).unwrap().bonds.len();
     let mut group = c.benchmark_group("create_bonds");
     group.throughput(Throughput::Elements(bonds as u64));
     group.bench_function(format!("N={}/bonds={bonds}", w.particles.len()), |b| {
-        b.iter(|| uct::create_bonds(&cfg, &w, 0.42).unwrap())
+        b.iter(|| bonding::create_bonds(&cfg, &w, 0.42).unwrap())
     });
     group.finish();
 }

@@ -5,7 +5,7 @@
 use hygrobond::calibrate::{self, CalibrateOptions, Conditions};
 use hygrobond::sweep::{self, Parallelism, SweepKind, SweepOptions};
 use hygrobond_dem::config::Config;
-use hygrobond_dem::uct::{self, Silent};
+use hygrobond_dem::experiment::uct::{self, Silent};
 use std::time::Instant;
 
 fn small() -> Config {
@@ -15,10 +15,10 @@ fn small() -> Config {
 }
 
 fn with_bond(mut c: Config, sigma_max: f64, tau_max: f64, t63: f64, storage: f64) -> Config {
-    c.bond.sigma_max_pa = sigma_max;
-    c.bond.tau_max_pa = tau_max;
-    c.bond.t63_h = t63;
-    c.bond.storage_time_h = storage;
+    c.run.bond.sigma_max_pa = sigma_max;
+    c.run.bond.tau_max_pa = tau_max;
+    c.run.bond.t63_h = t63;
+    c.run.bond.storage_time_h = storage;
     c
 }
 
@@ -34,11 +34,11 @@ fn calibration_round_trip_recovers_the_parameters() {
     let base = small();
     let truth = with_bond(base.clone(), sigma_max, sigma_max, t63, t1);
     let cp = uct::prepare_packing(&truth, &mut Silent).unwrap();
-    let sigma1 = uct::crush_from(&truth, cp.clone(), &mut Silent, Instant::now())
+    let sigma1 = uct::crush_from(&truth.run, cp.clone(), &mut Silent, Instant::now())
         .unwrap()
         .compressive_strength_pa;
     let test2 = with_bond(base.clone(), sigma_max, sigma_max, t63, t2);
-    let sigma2 = uct::crush_from(&test2, cp, &mut Silent, Instant::now())
+    let sigma2 = uct::crush_from(&test2.run, cp, &mut Silent, Instant::now())
         .unwrap()
         .compressive_strength_pa;
     assert!(sigma2 < sigma1, "{sigma2} {sigma1}");
@@ -89,7 +89,7 @@ fn calibration_round_trip_recovers_the_parameters() {
     // than 1 % of rel_tol (the check is skipped then).
     let text = calibrate::material_toml(&cal);
     let c = Config::load(Some(&text), &[]).expect("material file loads");
-    assert_eq!(c.bond.storage_time_h, t1);
+    assert_eq!(c.run.bond.storage_time_h, t1);
     let r = uct::run(&c, &mut Silent).unwrap();
     assert!(
         (r.compressive_strength_pa / sigma1 - 1.0).abs() <= o.rel_tol,
