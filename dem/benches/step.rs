@@ -8,12 +8,14 @@
 //! Memory figures go to stdout and `target/criterion/memory_per_particle.csv`.
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughput};
+#[path = "common/packing.rs"]
+mod packing;
+
 use hygrobond_dem::config::Config;
-use hygrobond_dem::contact::ContactModel;
-use hygrobond_dem::material::Material;
-use hygrobond_dem::packing::{bond_with_defaults, settle_block, tiled_world, Block};
+use hygrobond_dem::law::ContactModel;
 use hygrobond_dem::uct;
-use hygrobond_dem::world::World;
+use hygrobond_dem::Par;
+use packing::{bond_with_defaults, settle_block, tiled_world, urea, Block, Sim};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -37,17 +39,13 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn urea() -> Material {
-    Material::urea()
-}
-
 /// 1000 spheres: 10 x 10 per layer, 10 layers, settled.
 fn block() -> Block {
     settle_block(10, 10, 0.003, urea(), 1)
 }
 
 /// `n` spheres (a whole number of blocks, as square as possible), warmed up.
-fn world(block: &Block, n: usize, bonds: bool) -> World {
+fn world(block: &Block, n: usize, bonds: bool) -> Sim {
     let tiles = n / block.centres.len();
     let nx = (1..=tiles)
         .filter(|k| tiles % k == 0 && k * k <= tiles)
@@ -56,16 +54,16 @@ fn world(block: &Block, n: usize, bonds: bool) -> World {
     let ny = tiles / nx;
     let mut w = tiled_world(block, nx, ny, urea(), ContactModel::hertz_mindlin());
     // Measure the parallel passes at every N (the engine's default runs
-    // fewer than 5000 particles on one thread).
-    w.parallel_min_particles = 0;
+    // fewer than 5000 particles on one thread): warm up on the global pool.
+    w.parallel_from_zero();
     if bonds {
         let c = Config::default();
         bond_with_defaults(&mut w, 0.42, c.bond.sigma_max_pa, c.bond.tau_max_pa);
         let dt = w
-            .settings
+            .params
             .dt
-            .min(hygrobond_dem::timestep::critical(&w, 0.2, 0.5));
-        w.set_time_step(dt);
+            .min(hygrobond_dem::step::timestep::critical(&w, 0.2, 0.5));
+        w.params.dt = dt;
     }
     for _ in 0..50 {
         w.step();
@@ -96,7 +94,7 @@ fn bench_step(c: &mut Criterion) {
             let mut w = world(&block, n, bonds);
             let bytes = LIVE.load(Ordering::Relaxed).saturating_sub(before);
             let np = w.particles.len();
-            let contacts = w.touching_pairs() as f64 / np as f64 * 2.0;
+            let contacts = w.contacts.touching() as f64 / np as f64 * 2.0;
             println!("memory: N = {np}, bonds {bonds}: {:.0} bytes per particle, {contacts:.2} contacts per particle", bytes as f64 / np as f64);
             memory.push_str(&format!(
                 "{np},{bonds},{contacts:.3},{:.1}\n",
@@ -111,6 +109,11 @@ fn bench_step(c: &mut Criterion) {
                     .num_threads(threads)
                     .build()
                     .unwrap();
+                w.params.par = if threads == 1 {
+                    Par::Seq
+                } else {
+                    pool.install(|| Par::auto(np, 0))
+                };
                 group.bench_function(format!("N={np}/threads={threads}"), |b| {
                     // Batches of steps on the evolving packing; the packing is settled.
                     b.iter_batched_ref(

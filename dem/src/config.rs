@@ -48,6 +48,21 @@ impl Default for ParticlesConfig {
     }
 }
 
+impl ParticlesConfig {
+    /// The particle material of this section (default: urea prills).
+    pub fn material(&self) -> crate::state::Material {
+        crate::state::Material {
+            density: self.density_kg_m3,
+            youngs_modulus: self.youngs_modulus_pa,
+            poisson_ratio: self.poisson_ratio,
+            restitution: self.restitution,
+            sliding_friction: self.sliding_friction,
+            rolling_friction: self.rolling_friction,
+            rolling_damping: self.rolling_damping,
+        }
+    }
+}
+
 /// Wall material (cylinder, bottom, plate). Defaults: as the particles.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -229,8 +244,8 @@ pub struct NumericsConfig {
 impl Default for NumericsConfig {
     fn default() -> Self {
         Self {
-            time_step_safety: crate::timestep::DEFAULT_SAFETY,
-            spring_time_step_safety: crate::timestep::DEFAULT_SPRING_SAFETY,
+            time_step_safety: crate::step::timestep::DEFAULT_SAFETY,
+            spring_time_step_safety: crate::step::timestep::DEFAULT_SPRING_SAFETY,
             time_step_s: 0.0,
             local_damping_settle: 0.3,
             local_damping_crush: 0.0,
@@ -239,7 +254,7 @@ impl Default for NumericsConfig {
             threads: 0,
             sort_every_steps: 20_000,
             track_orientation: false,
-            parallel_min_particles: crate::world::DEFAULT_PARALLEL_MIN_PARTICLES,
+            parallel_min_particles: crate::step::DEFAULT_PARALLEL_MIN_PARTICLES,
         }
     }
 }

@@ -2,7 +2,7 @@
 //! addition from a seeded ChaCha8 generator (the same seed gives the same
 //! packing on every platform), in a column tall enough for the loose fill.
 
-use crate::particles::Vec3;
+use crate::math::Vec3;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 

@@ -4,25 +4,24 @@
 //! the crystalline solid bridges of Haber & Kartnig (2020), and the paper's
 //! uniaxial compression test.
 //!
-//! One time step ([`world::World::step`]): neighbour search, then contact
-//! and bond forces (per pair, then a deterministic gather), then wall
-//! forces, then leap-frog integration.
+//! The engine is in layers; each imports only from those above it here:
+//!
+//! 0. [`math`], [`state`]: the vector type and the serialisable state
+//!    (particles, materials, walls, the contact store, bonds, [`state::Reindex`]);
+//! 1. [`law`]: the contact and bond laws, one file per law;
+//! 2. [`step`]: the time step, [`step::step`]`(&mut World, &StepParams, &mut
+//!    StepWorkspace)`; its order is documented once, in [`step`];
+//! 3. [`config`], then the compression test ([`uct`], [`fill`]) and output
+//!    ([`vtk`]).
 
-pub mod bond;
 pub mod config;
-pub mod contact;
-pub mod curve;
 pub mod fill;
-pub mod forces;
-pub mod gather;
-pub mod material;
-pub mod neighbour;
-pub mod packing;
-pub mod particles;
-pub mod timestep;
+pub mod law;
+pub mod math;
+pub mod state;
+pub mod step;
 pub mod uct;
 pub mod vtk;
-pub mod walls;
-pub mod world;
 
-pub use particles::Vec3;
+pub use math::Vec3;
+pub use step::{step, Par, StepParams, StepWorkspace, World};

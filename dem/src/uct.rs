@@ -9,16 +9,13 @@
 //! cylinder; crush at constant plate speed. The compressive strength is the
 //! peak plate force over the cross-section.
 
-use crate::bond::{Bond, BondLaw};
 use crate::config::{Config, ConfigError};
-use crate::contact::{ContactModel, NormalLaw, RollingLaw, TangentialLaw};
 use crate::fill::fill_cylinder;
-use crate::material::Material;
-use crate::neighbour::NeighbourList;
-use crate::particles::Vec3;
-use crate::timestep;
-use crate::walls::{Wall, WallMotion, WallShape};
-use crate::world::{Settings, World};
+use crate::law::{BondLaw, ContactModel};
+use crate::math::Vec3;
+use crate::state::{Bond, Material, Wall, WallMotion, WallShape};
+use crate::step::neighbour::pairs_within;
+use crate::step::{step, timestep, Par, StepParams, StepWorkspace, World, STANDARD_GRAVITY};
 use hygrobond_kernel::sizing::{BondInputs, BondSizer, FillingAngleMethod};
 use hygrobond_kernel::Validity;
 use serde::{Deserialize, Serialize};
@@ -141,7 +138,7 @@ fn materials(c: &Config) -> Vec<Material> {
     let p = &c.particles;
     let w = &c.walls;
     vec![
-        Material::of_particles(p),
+        p.material(),
         Material {
             density: p.density_kg_m3,
             youngs_modulus: w.youngs_modulus_pa,
@@ -157,13 +154,7 @@ fn materials(c: &Config) -> Vec<Material> {
 /// The contact model of a configuration.
 pub fn contact_model(c: &Config) -> ContactModel {
     match c.numerics.contact_model.as_str() {
-        "yade-linear" => ContactModel {
-            normal: NormalLaw::YadeLinear,
-            tangential: TangentialLaw::YadeIncremental {
-                ks_over_kn: c.bond.yade_ks_over_kn,
-            },
-            rolling: RollingLaw::None,
-        },
+        "yade-linear" => ContactModel::yade_linear(c.bond.yade_ks_over_kn),
         _ => ContactModel::hertz_mindlin(),
     }
 }
@@ -191,6 +182,19 @@ fn mean_speed(w: &World) -> f64 {
     p.vel.iter().map(|v| v.norm()).sum::<f64>() / p.len() as f64
 }
 
+/// How the steps of the test run: time step `dt`, local damping `damping`,
+/// the numerics of the configuration, the parallelism for this world.
+fn step_params(c: &Config, world: &World, dt: f64, damping: f64) -> StepParams {
+    StepParams {
+        dt,
+        gravity: STANDARD_GRAVITY,
+        local_damping: damping,
+        sort_every: c.numerics.sort_every_steps,
+        track_orientation: c.numerics.track_orientation,
+        par: Par::auto(world.particles.len(), c.numerics.parallel_min_particles),
+    }
+}
+
 fn plate_z(w: &World, rig: &Rig) -> f64 {
     w.walls[rig.plate].plane_point().map(|p| p.z).unwrap_or(0.0)
 }
@@ -201,22 +205,10 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     let rc = 0.5 * c.test.cylinder_diameter_m;
     let d = c.particles.diameter_m;
     let fill = fill_cylinder(n, d, c.particles.size_spread, rc, c.test.seed);
-    let mut world = World::new(
-        materials(c),
-        contact_model(c),
-        Settings {
-            gravity: Vec3::new(0.0, 0.0, -9.81),
-            dt: 1.0,
-            local_damping: c.numerics.local_damping_settle,
-            skin: c.numerics.skin_over_dp * d,
-        },
-    );
+    let mut world = World::new(materials(c), contact_model(c), c.numerics.skin_over_dp * d);
     for (x, r) in fill.centres.iter().zip(&fill.radii) {
         world.add_sphere(*x, *r, 0);
     }
-    world.sort_every_steps = c.numerics.sort_every_steps;
-    world.track_orientation = c.numerics.track_orientation;
-    world.parallel_min_particles = c.numerics.parallel_min_particles;
     let top = fill.height.max(c.test.cylinder_height_m) + d;
     let bottom = world.add_wall(Wall::new(
         WallShape::Plane {
@@ -260,7 +252,8 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
             c.numerics.spring_time_step_safety,
         )
     };
-    world.set_time_step(dt);
+    let mut params = step_params(c, &world, dt, c.numerics.local_damping_settle);
+    let mut ws = StepWorkspace::new();
 
     // Settle under gravity.
     let budget = (2.0 / dt) as u64;
@@ -268,7 +261,7 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     let min_steps = (0.05 / dt) as u64;
     let mut settled = false;
     for k in 0..budget {
-        world.step();
+        step(&mut world, &params, &mut ws);
         if k % 200 == 0 {
             let v = mean_speed(&world);
             obs.progress(k, &format!("mean speed {v:.2e} m/s"));
@@ -283,6 +276,7 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     // stand out above the cylinder height are removed.
     let rim = c.test.cylinder_height_m;
     let struck_off = world.remove_particles(|x, r| x.z + r > rim);
+    params.par = Par::auto(world.particles.len(), c.numerics.parallel_min_particles);
     let t_settle = t_start.elapsed().as_secs_f64();
 
     // Pre-compress: servo the plate down to the target force and hold.
@@ -306,7 +300,7 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     let mut held = 0u64;
     let hold_steps = (0.02 / dt) as u64;
     for k in 0..budget {
-        world.step();
+        step(&mut world, &params, &mut ws);
         let load = world.walls[plate].normal_load();
         let ok = (load - target).abs() <= c.test.servo_tolerance * target;
         held = if ok { held + 1 } else { 0 };
@@ -324,11 +318,10 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     let height = plate_z(&world, &rig);
     let porosity = 1.0 - world.particles.volume() / (area(c) * height);
     obs.snapshot("precompressed", &world);
-    world.sync_contacts();
     let cp = Checkpoint {
         config: c.clone(),
         steps_before: world.steps,
-        time_step_s: world.settings.dt,
+        time_step_s: params.dt,
         world,
         rig,
         porosity,
@@ -408,12 +401,11 @@ pub fn create_bonds(c: &Config, world: &World, porosity: f64) -> Result<BondSumm
     let sizer = bond_sizer(c, porosity)?;
     let p = &world.particles;
     let d_max = p.radius.iter().cloned().fold(0.0, f64::max) * 2.0;
-    let mut search = NeighbourList::new(c.bond.range_over_dp * d_max);
-    search.rebuild(&p.pos, &p.radius);
+    let pairs = pairs_within(&p.pos, &p.radius, c.bond.range_over_dp * d_max);
     let e = c.particles.youngs_modulus_pa;
     let mut bonds = Vec::new();
     let mut liquid = 0.0;
-    for pair in &search.pairs {
+    for pair in &pairs {
         let (i, j) = (pair.i as usize, pair.j as usize);
         let (ri, rj) = (p.radius[i], p.radius[j]);
         let gap = (p.pos[j] - p.pos[i]).norm() - ri - rj;
@@ -484,17 +476,11 @@ pub fn crush_from(
     let rig = cp.rig;
     let cp_settled = cp.settled;
     let struck_off = cp.struck_off;
+    let cp_dt = cp.time_step_s;
     let mut world = cp.world;
-    // How to run, not what: from the configuration of this run.
-    world.track_orientation = c.numerics.track_orientation;
-    world.parallel_min_particles = c.numerics.parallel_min_particles;
-    let model = contact_model(c);
-    if world.contact_model != model {
-        // A checkpoint continued with another contact model: its histories
-        // mean something else, so every contact starts afresh.
-        world.contact_model = model;
-        world.clear_contact_histories();
-    }
+    // A checkpoint continued with another contact model: its histories
+    // mean something else, so every contact starts afresh.
+    world.set_contact_model(contact_model(c));
     let t_bonds = Instant::now();
     let summary = create_bonds(c, &world, cp.porosity)?;
     let pore_volume = cp.porosity * area(c) * cp.sample_height_m;
@@ -509,24 +495,24 @@ pub fn crush_from(
         bonds.iter_mut().for_each(|b| b.unp = b.unp.min(0.0));
     }
     world.set_bonds(bonds, law);
-    if c.numerics.time_step_s > 0.0 {
-        world.set_time_step(c.numerics.time_step_s);
+    let dt = if c.numerics.time_step_s > 0.0 {
+        c.numerics.time_step_s
     } else {
-        let dt = world.settings.dt.min(timestep::critical(
+        cp_dt.min(timestep::critical(
             &world,
             c.numerics.time_step_safety,
             c.numerics.spring_time_step_safety,
-        ));
-        world.set_time_step(dt);
-    }
+        ))
+    };
+    // How to run, not what: from the configuration of this run.
+    let params = step_params(c, &world, dt, c.numerics.local_damping_crush);
+    let mut ws = StepWorkspace::new();
     obs.snapshot("bonded", &world);
     times.bonds = t_bonds.elapsed().as_secs_f64();
 
     // Unload: lift the plate until it is free; then remove the mould.
     let t_crush = Instant::now();
-    let dt = world.settings.dt;
     let v = c.test.plate_speed_m_s;
-    world.settings.local_damping = c.numerics.local_damping_crush;
     world.walls[rig.plate].motion = WallMotion::Velocity {
         velocity: Vec3::new(0.0, 0.0, v),
     };
@@ -534,7 +520,7 @@ pub fn crush_from(
     let budget = (0.5 * cp.sample_height_m / v / dt) as u64 + 10;
     obs.phase("unload", budget);
     for k in 0..budget {
-        world.step();
+        step(&mut world, &params, &mut ws);
         if world.walls[rig.plate].normal_load() == 0.0 && world.walls[rig.plate].stiffness == 0.0 {
             break;
         }
@@ -558,7 +544,7 @@ pub fn crush_from(
     let (mut peak, mut peak_disp) = (0.0f64, 0.0f64);
     let mut peak_world_saved = false;
     for k in 0..budget {
-        world.step();
+        step(&mut world, &params, &mut ws);
         let disp = z0 - plate_z(&world, &rig);
         let force = world.walls[rig.plate].normal_load();
         if force > peak {
@@ -567,7 +553,7 @@ pub fn crush_from(
             peak_world_saved = false;
         }
         if k % c.output.record_every_steps == 0 {
-            let intact = world.bonds.iter().filter(|b| b.state.is_intact()).count() as u64;
+            let intact = world.bonds().iter().filter(|b| b.state.is_intact()).count() as u64;
             curve.push(CurvePoint {
                 step: world.steps,
                 time_s: world.time,
@@ -623,7 +609,7 @@ pub fn crush_from(
         mean_bond_radius_over_dp: mean_rb / d,
         inertial_number: inertial,
         steps: world.steps,
-        time_step_s: world.settings.dt,
+        time_step_s: dt,
         wall_time_s: started.elapsed().as_secs_f64(),
         settled: cp_settled,
         struck_off,

@@ -2,7 +2,7 @@
 //! velocity, id; show them with the Glyph filter, scale by radius) and bonds
 //! as lines between the centres (radius, state, normal force).
 
-use crate::world::World;
+use crate::step::World;
 use std::fmt::Write as _;
 use std::io;
 use std::path::Path;
@@ -47,7 +47,7 @@ pub fn particles(world: &World) -> String {
 pub fn bonds(world: &World) -> String {
     let p = &world.particles;
     let n = p.len();
-    let nb = world.bonds.len();
+    let nb = world.bonds().len();
     let mut s = String::with_capacity(n * 80 + nb * 60);
     s.push_str("# vtk DataFile Version 3.0\nhygrobond bonds\nASCII\nDATASET POLYDATA\n");
     let _ = writeln!(s, "POINTS {n} double");
@@ -55,22 +55,22 @@ pub fn bonds(world: &World) -> String {
         let _ = writeln!(s, "{:e} {:e} {:e}", x.x, x.y, x.z);
     }
     let _ = writeln!(s, "LINES {nb} {}", 3 * nb);
-    for b in &world.bonds {
+    for b in world.bonds() {
         let _ = writeln!(s, "2 {} {}", b.i, b.j);
     }
     let _ = writeln!(
         s,
         "CELL_DATA {nb}\nSCALARS bond_radius double 1\nLOOKUP_TABLE default"
     );
-    for b in &world.bonds {
+    for b in world.bonds() {
         let _ = writeln!(s, "{:e}", b.radius);
     }
     s.push_str("SCALARS state int 1\nLOOKUP_TABLE default\n");
-    for b in &world.bonds {
+    for b in world.bonds() {
         let _ = writeln!(s, "{}", b.state.code());
     }
     s.push_str("SCALARS normal_force double 1\nLOOKUP_TABLE default\n");
-    for b in &world.bonds {
+    for b in world.bonds() {
         let _ = writeln!(s, "{:e}", b.normal_force);
     }
     s
@@ -79,7 +79,7 @@ pub fn bonds(world: &World) -> String {
 /// Write `<dir>/<stem>_particles.vtk` and, if there are bonds, `<stem>_bonds.vtk`.
 pub fn write(world: &World, dir: &Path, stem: &str) -> io::Result<()> {
     std::fs::write(dir.join(format!("{stem}_particles.vtk")), particles(world))?;
-    if !world.bonds.is_empty() {
+    if !world.bonds().is_empty() {
         std::fs::write(dir.join(format!("{stem}_bonds.vtk")), bonds(world))?;
     }
     Ok(())

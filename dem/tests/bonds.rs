@@ -3,8 +3,8 @@
 
 mod common;
 use common::*;
-use hygrobond_dem::bond::{Bond, BondLaw, BondState};
-use hygrobond_dem::contact::{ContactModel, NormalLaw, RollingLaw, TangentialLaw};
+use hygrobond_dem::law::{BondLaw, ContactModel, NormalLaw, RollingLaw, TangentialLaw};
+use hygrobond_dem::state::{Bond, BondState};
 use hygrobond_dem::Vec3;
 
 const RB: f64 = 0.0006;
@@ -42,11 +42,11 @@ fn run(gap: f64, vel: Vec3) -> (Vec<Vec3>, BondState, f64) {
     for _ in 0..1_000_000 {
         w.step();
         forces.push(w.particles.force[b]);
-        if !w.bonds[0].state.is_intact() {
+        if !w.bonds()[0].state.is_intact() {
             break;
         }
     }
-    (forces, w.bonds[0].state, w.bonds[0].radius)
+    (forces, w.bonds()[0].state, w.bonds()[0].radius)
 }
 
 fn area() -> f64 {
@@ -118,8 +118,8 @@ fn bond_across_gap_starts_force_free() {
     assert_eq!(f[0], Vec3::zeros());
 }
 
-/// A bond added to `World::bonds` directly (not through `set_bonds`) acts as
-/// one set properly: the step rebuilds what goes with the bond list.
+/// A bond added on its own (`add_bond`, after an empty `set_bonds`) acts as
+/// one set with the list: the step rebuilds what goes with the bond list.
 #[test]
 fn bond_pushed_directly_acts_like_one_set() {
     let set_up = |direct: bool| {
@@ -137,7 +137,7 @@ fn bond_pushed_directly_acts_like_one_set() {
         w.step();
         let bond = Bond::new(a as u32, b as u32, RB, 0.0, 0.0, KN, KT);
         if direct {
-            w.bonds.push(bond);
+            w.add_bond(bond);
         } else {
             w.set_bonds(vec![bond], law);
         }

@@ -3,8 +3,8 @@
 
 mod common;
 use common::*;
-use hygrobond_dem::contact::{ContactModel, NormalLaw, RollingLaw, TangentialLaw};
-use hygrobond_dem::walls::{Wall, WallMotion, WallShape};
+use hygrobond_dem::law::{ContactModel, NormalLaw, RollingLaw, TangentialLaw};
+use hygrobond_dem::state::{Wall, WallMotion, WallShape};
 use hygrobond_dem::Vec3;
 
 /// Two equal spheres approaching head-on at relative speed `v`; returns
@@ -71,12 +71,7 @@ fn hertz_contact_time_and_overlap() {
         / 3.0;
     let t_c = 2.0 * delta_max / v * integral;
     let dt = t_c / 2000.0;
-    let (t, overlap, v_after) = head_on(
-        hygrobond_dem::contact::ContactModel { ..hertz_only() },
-        1.0,
-        v,
-        dt,
-    );
+    let (t, overlap, v_after) = head_on(ContactModel { ..hertz_only() }, 1.0, v, dt);
     // Time resolution: the contact is detected to within one step at each end.
     assert!((t - t_c).abs() <= 2.5 * dt, "t {t} vs {t_c}");
     // Leap-frog with 2000 steps per contact: overlap to ~1e-5 relative.
@@ -155,7 +150,7 @@ fn sliding_sphere_decelerates_at_mu_g() {
     w.particles.vel[s] = Vec3::new(v0, 0.0, 0.0);
     w.particles.omega[s] = Vec3::zeros();
     let t_roll = 2.0 * v0 / (7.0 * mu * g);
-    let steps = (0.5 * t_roll / w.settings.dt) as usize;
+    let steps = (0.5 * t_roll / w.params.dt) as usize;
     let t0 = w.time;
     for _ in 0..steps {
         w.step();

@@ -2,17 +2,12 @@
 //! space-filling curve keeps every particle's state, and any number of
 //! threads gives bit-identical results.
 
-use hygrobond_dem::contact::ContactModel;
-use hygrobond_dem::material::Material;
-use hygrobond_dem::packing::{bond_with_defaults, settle_block, tiled_world};
-use hygrobond_dem::world::World;
-
-fn urea() -> Material {
-    Material::urea()
-}
+mod common;
+use common::packing::{bond_with_defaults, settle_block, tiled_world, urea, Sim};
+use hygrobond_dem::law::ContactModel;
 
 /// A settled, bonded packing of 4 x 250 spheres, in block order.
-fn bonded_world() -> World {
+fn bonded_world() -> Sim {
     let block = settle_block(5, 10, 0.003, urea(), 3);
     let mut w = tiled_world(&block, 2, 2, urea(), ContactModel::hertz_mindlin());
     assert!(bond_with_defaults(&mut w, 0.42, 2e4, 2e4) > 500);
@@ -25,14 +20,14 @@ fn bonded_world() -> World {
 
 /// `steps` steps of a copy of `start` on a pool of `threads`, with the
 /// parallel passes even for these 1000 spheres.
-fn run_on(start: &World, threads: usize, steps: usize) -> World {
+fn run_on(start: &Sim, threads: usize, steps: usize) -> Sim {
     let mut w = start.clone();
-    w.parallel_min_particles = 0;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .unwrap();
     pool.install(|| {
+        w.parallel_from_zero();
         for _ in 0..steps {
             w.step();
         }
@@ -41,11 +36,11 @@ fn run_on(start: &World, threads: usize, steps: usize) -> World {
 }
 
 /// Positions, velocities, spins and bonds equal bit for bit.
-fn assert_same_motion(a: &World, b: &World) {
+fn assert_same_motion(a: &Sim, b: &Sim) {
     assert_eq!(a.particles.pos, b.particles.pos);
     assert_eq!(a.particles.vel, b.particles.vel);
     assert_eq!(a.particles.omega, b.particles.omega);
-    assert_eq!(a.bonds, b.bonds);
+    assert_eq!(a.bonds(), b.bonds());
 }
 
 #[test]
@@ -84,7 +79,7 @@ fn sorting_along_the_curve_keeps_each_particles_state() {
         worst.1
     );
     assert_eq!(a.bond_counts, b.bond_counts);
-    let intact = |w: &World| w.bonds.iter().filter(|x| x.state.is_intact()).count();
+    let intact = |w: &Sim| w.bonds().iter().filter(|x| x.state.is_intact()).count();
     assert_eq!(intact(&a), intact(&b));
 }
 
@@ -92,7 +87,7 @@ fn sorting_along_the_curve_keeps_each_particles_state() {
 fn one_and_two_threads_give_bit_identical_results() {
     let start = bonded_world();
     let mut start = start;
-    start.sort_every_steps = 100;
+    start.params.sort_every = 100;
     let (one, two) = (run_on(&start, 1, 300), run_on(&start, 2, 300));
     assert_same_motion(&one, &two);
 }
@@ -102,16 +97,10 @@ fn one_and_two_threads_give_bit_identical_results() {
 /// bonds: one and two threads agree bit for bit.
 #[test]
 fn one_and_two_threads_agree_under_the_yade_law_with_breaking_bonds() {
-    use hygrobond_dem::bond::BondLaw;
-    use hygrobond_dem::contact::{NormalLaw, RollingLaw, TangentialLaw};
+    use hygrobond_dem::law::BondLaw;
     let mut start = bonded_world();
-    start.contact_model = ContactModel {
-        normal: NormalLaw::YadeLinear,
-        tangential: TangentialLaw::YadeIncremental { ks_over_kn: 0.4 },
-        rolling: RollingLaw::None,
-    };
-    start.clear_contact_histories();
-    let bonds = start.bonds.clone();
+    start.set_contact_model(ContactModel::yade_linear(0.4));
+    let bonds = start.bonds().to_vec();
     start.set_bonds(
         bonds,
         BondLaw::YadeCohesive {
@@ -123,7 +112,8 @@ fn one_and_two_threads_agree_under_the_yade_law_with_breaking_bonds() {
     // Stretch the packing sideways: bonds break in tension and shear.
     let centre =
         start.particles.pos.iter().sum::<hygrobond_dem::Vec3>() / start.particles.len() as f64;
-    for (v, x) in start.particles.vel.iter_mut().zip(&start.particles.pos) {
+    let p = &mut start.world.particles;
+    for (v, x) in p.vel.iter_mut().zip(&p.pos) {
         let r = x - centre;
         *v += hygrobond_dem::Vec3::new(0.5 * r.x, 0.5 * r.y, 0.0);
     }
@@ -141,7 +131,7 @@ fn tracking_orientations_does_not_change_the_motion() {
     let start = bonded_world();
     let run = |track: bool| {
         let mut w = start.clone();
-        w.track_orientation = track;
+        w.params.track_orientation = track;
         for _ in 0..200 {
             w.step();
         }

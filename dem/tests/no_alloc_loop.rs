@@ -2,10 +2,10 @@
 //! bonded packing, Verlet rebuilds included, under a counting allocator,
 //! on one thread and on two.
 
-use hygrobond_dem::contact::ContactModel;
-use hygrobond_dem::material::Material;
-use hygrobond_dem::packing::{bond_with_defaults, settle_block, tiled_world};
-use hygrobond_dem::walls::{Wall, WallMotion, WallShape};
+mod common;
+use common::packing::{bond_with_defaults, settle_block, tiled_world, urea};
+use hygrobond_dem::law::ContactModel;
+use hygrobond_dem::state::{Wall, WallMotion, WallShape};
 use hygrobond_dem::Vec3;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -35,7 +35,7 @@ static GLOBAL: Counting = Counting;
 
 #[test]
 fn the_time_loop_does_not_allocate_once_warmed_up() {
-    let m = Material::urea();
+    let m = urea();
     let block = settle_block(6, 8, 0.003, m, 5);
     let mut w = tiled_world(&block, 2, 2, m, ContactModel::hertz_mindlin());
     bond_with_defaults(&mut w, 0.42, 1e6, 1e6);
@@ -51,8 +51,7 @@ fn the_time_loop_does_not_allocate_once_warmed_up() {
         },
         0,
     ));
-    w.sort_every_steps = 0;
-    w.parallel_min_particles = 0; // two threads take the parallel passes
+    w.params.sort_every = 0;
     let start = w;
     for threads in [1, 2] {
         let mut w = start.clone();
@@ -61,11 +60,12 @@ fn the_time_loop_does_not_allocate_once_warmed_up() {
             .build()
             .unwrap();
         pool.install(|| {
+            w.parallel_from_zero(); // two threads take the parallel passes
             // Warm-up: buffers reach their working sizes (a rebuild or two).
             for _ in 0..300 {
                 w.step();
             }
-            let builds = w.neighbour_builds();
+            let builds = w.contacts.builds();
             let broken = w.bond_counts.broken_tensile + w.bond_counts.broken_shear;
             ALLOCATIONS.store(0, Ordering::Relaxed);
             COUNTING.store(true, Ordering::Relaxed);
@@ -74,9 +74,9 @@ fn the_time_loop_does_not_allocate_once_warmed_up() {
             }
             COUNTING.store(false, Ordering::Relaxed);
             let n = ALLOCATIONS.load(Ordering::Relaxed);
-            assert!(w.neighbour_builds() > builds, "the counted steps must include a Verlet rebuild");
-            let intact = w.bonds.iter().filter(|b| b.state.is_intact()).count();
-            assert!(w.bond_counts.broken_tensile + w.bond_counts.broken_shear > broken, "and bond breaks ({threads} threads, {broken} broken before, {intact} of {} intact)", w.bonds.len());
+            assert!(w.contacts.builds() > builds, "the counted steps must include a Verlet rebuild");
+            let intact = w.bonds().iter().filter(|b| b.state.is_intact()).count();
+            assert!(w.bond_counts.broken_tensile + w.bond_counts.broken_shear > broken, "and bond breaks ({threads} threads, {broken} broken before, {intact} of {} intact)", w.bonds().len());
             assert_eq!(n, 0, "{threads} thread(s): {n} allocations in 400 steps");
         });
     }

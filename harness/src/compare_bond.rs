@@ -39,11 +39,9 @@
 use crate::cli_error::CliError;
 use crate::plot::{self, Series, Style};
 use crate::reference_cmd::{parse_f64, read_csv, reference_dir, CsvTable};
-use hygrobond_dem::bond::{Bond, BondLaw, BondState};
-use hygrobond_dem::contact::{ContactModel, NormalLaw, RollingLaw, TangentialLaw};
-use hygrobond_dem::material::Material;
-use hygrobond_dem::world::{Settings, World};
-use hygrobond_dem::Vec3;
+use hygrobond_dem::law::{BondLaw, ContactModel};
+use hygrobond_dem::state::{Bond, BondState, Material};
+use hygrobond_dem::{StepParams, StepWorkspace, Vec3, World};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
@@ -267,7 +265,7 @@ pub fn yade_equivalent_bond_radius(c: &YadeCase) -> f64 {
 }
 
 /// Young's modulus that gives YADE's `kn` through our
-/// [`hygrobond_dem::contact::normal::yade_normal_stiffness`]: the case's own
+/// [`hygrobond_dem::law::yade_linear::series_stiffness`]: the case's own
 /// modulus if YADE derived `kn` from it, else `kn` over the series radius
 /// (a `kn` set from Python, case `h_phys_override`).
 pub fn equivalent_young(c: &YadeCase) -> f64 {
@@ -298,22 +296,15 @@ pub fn replay(case: &YadeCase, law: OurLaw) -> Result<Replay, CliError> {
         rolling_friction: 0.0,
         rolling_damping: 0.0,
     };
-    let model = ContactModel {
-        normal: NormalLaw::YadeLinear,
-        tangential: TangentialLaw::YadeIncremental { ks_over_kn },
-        rolling: RollingLaw::None,
+    let model = ContactModel::yade_linear(ks_over_kn);
+    // YADE's collider sweep distance: half the smaller radius.
+    let skin = 0.5 * case.radius1.min(case.radius2);
+    let mut w = World::new(vec![material], model, skin);
+    let params = StepParams {
+        gravity: Vec3::zeros(),
+        ..StepParams::new(case.dt)
     };
-    let mut w = World::new(
-        vec![material],
-        model,
-        Settings {
-            gravity: Vec3::zeros(),
-            dt: case.dt,
-            local_damping: 0.0,
-            // YADE's collider sweep distance: half the smaller radius.
-            skin: 0.5 * case.radius1.min(case.radius2),
-        },
-    );
+    let mut ws = StepWorkspace::new();
     let first = case.rows[0];
     let a = w.add_sphere(Vec3::zeros(), case.radius1, 0);
     let b = w.add_sphere(first.pos2, case.radius2, 0);
@@ -359,15 +350,15 @@ pub fn replay(case: &YadeCase, law: OurLaw) -> Result<Replay, CliError> {
         let pos2 = w.particles.pos[b];
         let d = pos2 - w.particles.pos[a];
         let n = d / d.norm();
-        w.step();
-        let state = w.bonds[0].state;
+        hygrobond_dem::step(&mut w, &params, &mut ws);
+        let state = w.bonds()[0].state;
         if break_step.is_none() && !state.is_intact() {
             break_step = Some(step);
         }
         if next < case.rows.len() && case.rows[next].step == step {
             let f2 = w.particles.force[b];
             let fnn = f2.dot(&n);
-            let touching = w.neighbour_pairs().iter().any(|p| p.touching);
+            let touching = w.contacts.pairs().iter().any(|p| p.touching);
             let bond_acts = match law {
                 OurLaw::YadeCohesive => matches!(state, BondState::Intact | BondState::Frictional),
                 OurLaw::Parallel => state.is_intact(),
@@ -377,7 +368,7 @@ pub fn replay(case: &YadeCase, law: OurLaw) -> Result<Replay, CliError> {
             // so not exactly normal to n); else the applied force split along n.
             let (normal_force, shear_force) = match law {
                 OurLaw::YadeCohesive if bond_acts => {
-                    (-w.bonds[0].normal_force, w.bonds[0].shear_force)
+                    (-w.bonds()[0].normal_force, w.bonds()[0].shear_force)
                 }
                 _ => (fnn, f2 - n * fnn),
             };
@@ -398,7 +389,7 @@ pub fn replay(case: &YadeCase, law: OurLaw) -> Result<Replay, CliError> {
     Ok(Replay {
         rows,
         break_step,
-        final_state: w.bonds[0].state,
+        final_state: w.bonds()[0].state,
     })
 }
 

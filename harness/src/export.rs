@@ -9,8 +9,9 @@
 
 use crate::cli_error::CliError;
 use hygrobond_dem::config::Config;
+use hygrobond_dem::state::WallShape;
+use hygrobond_dem::step::STANDARD_GRAVITY;
 use hygrobond_dem::uct::{self, Checkpoint};
-use hygrobond_dem::walls::WallShape;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -84,9 +85,9 @@ pub fn write(dir: &Path, c: &Config, cp: &Checkpoint) -> Result<(), CliError> {
     let _ = writeln!(
         t,
         "[scene]\ngravity_m_s2 = [{:?}, {:?}, {:?}]\ntime_step_s = {:?}",
-        w.settings.gravity.x,
-        w.settings.gravity.y,
-        w.settings.gravity.z,
+        STANDARD_GRAVITY.x,
+        STANDARD_GRAVITY.y,
+        STANDARD_GRAVITY.z,
         comparison_time_step(c, cp)
     );
     let _ = writeln!(
@@ -170,7 +171,7 @@ pub fn write(dir: &Path, c: &Config, cp: &Checkpoint) -> Result<(), CliError> {
 /// `body1 < body2` for spheres, on the sphere for a plane (`body1` =
 /// `bottom` or `plate`). Only meaningful for a packing made with the
 /// YADE-comparable contact model (`contact_model` in the header line).
-fn contacts_csv(c: &Config, cp: &Checkpoint, bonds: &[hygrobond_dem::bond::Bond]) -> String {
+fn contacts_csv(c: &Config, cp: &Checkpoint, bonds: &[hygrobond_dem::state::Bond]) -> String {
     let w = &cp.world;
     let mut s = format!(
         "# contact_model = {}\nbody1,body2,shear_force_x_n,shear_force_y_n,shear_force_z_n\n",
@@ -178,10 +179,12 @@ fn contacts_csv(c: &Config, cp: &Checkpoint, bonds: &[hygrobond_dem::bond::Bond]
     );
     let mut bonded: Vec<(u32, u32)> = bonds.iter().map(|b| (b.i.min(b.j), b.i.max(b.j))).collect();
     bonded.sort_unstable();
-    for (i, j, touching, h) in &w.pair_state {
-        let key = ((*i).min(*j), (*i).max(*j));
-        if *touching && bonded.binary_search(&key).is_err() {
-            let f = if i < j { h.tangential } else { -h.tangential };
+    for (p, h) in w.contacts.pairs().iter().zip(w.contacts.histories()) {
+        let (i, j) = (p.i, p.j);
+        let key = (i.min(j), i.max(j));
+        if p.touching && bonded.binary_search(&key).is_err() {
+            let f = h.yade_shear_force_on_j();
+            let f = if i < j { f } else { -f };
             let _ = writeln!(s, "{},{},{:?},{:?},{:?}", key.0, key.1, f.x, f.y, f.z);
         }
     }
@@ -189,9 +192,9 @@ fn contacts_csv(c: &Config, cp: &Checkpoint, bonds: &[hygrobond_dem::bond::Bond]
         if !w.walls[k].active {
             continue;
         }
-        for (i, wc) in w.wall_contacts[k].iter().enumerate() {
+        for (i, wc) in w.wall_contacts.of(k).iter().enumerate() {
             if wc.touching {
-                let f = -wc.history.tangential;
+                let f = -wc.history.yade_shear_force_on_j();
                 let _ = writeln!(s, "{name},{i},{:?},{:?},{:?}", f.x, f.y, f.z);
             }
         }

@@ -4,7 +4,7 @@
 use crate::cli_error::CliError;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::uct::{self, Checkpoint, Observer, UctResult};
-use hygrobond_dem::world::World;
+use hygrobond_dem::World;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::{Path, PathBuf};
 use std::time::Instant;

@@ -106,7 +106,7 @@ fn yade_cohesive_bond_part_reproduces_yade_two_sphere_runs() {
 /// spheres are pressed together or touch, BrokenShear once they separate).
 #[test]
 fn break_modes_are_yades() {
-    use hygrobond_dem::bond::BondState;
+    use hygrobond_dem::state::BondState;
     for case in cases().iter().filter(|c| c.fragile) {
         let ours = compare_bond::replay(case, OurLaw::YadeCohesive).unwrap();
         let last = case.rows.last().unwrap();

@@ -1,10 +1,13 @@
 //! Shared set-up for the engine's tests.
 #![allow(dead_code)]
 
-use hygrobond_dem::contact::{ContactModel, NormalLaw, RollingLaw, TangentialLaw};
-use hygrobond_dem::material::Material;
-use hygrobond_dem::world::{Settings, World};
-use hygrobond_dem::Vec3;
+#[path = "../../benches/common/packing.rs"]
+pub mod packing;
+
+use hygrobond_dem::law::{ContactModel, NormalLaw, RollingLaw, TangentialLaw};
+use hygrobond_dem::state::Material;
+use hygrobond_dem::{StepParams, Vec3, World};
+pub use packing::Sim;
 
 pub const R: f64 = 0.003;
 
@@ -20,15 +23,13 @@ pub fn material(restitution: f64, mu: f64, mu_r: f64) -> Material {
     }
 }
 
-pub fn world(m: Material, model: ContactModel, dt: f64, gravity: Vec3) -> World {
-    World::new(
-        vec![m],
-        model,
-        Settings {
+/// An empty world (skin `0.2 R`) stepped at `dt` under `gravity`, no damping.
+pub fn world(m: Material, model: ContactModel, dt: f64, gravity: Vec3) -> Sim {
+    Sim::new(
+        World::new(vec![m], model, 0.2 * R),
+        StepParams {
             gravity,
-            dt,
-            local_damping: 0.0,
-            skin: 0.2 * R,
+            ..StepParams::new(dt)
         },
     )
 }

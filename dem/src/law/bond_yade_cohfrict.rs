@@ -12,10 +12,9 @@
 //! that step; the pair then goes on frictionally until it separates
 //! (`F_n < 0`), when the ordinary contact law takes over.
 
-use super::{Bond, BondEvent, BondGeometry, BondState};
-use crate::contact::tangential::yade_shear_trial;
-use crate::contact::ContactGeometry;
-use crate::gather::PairOutput;
+use super::geometry::{BondEvent, BondGeometry, PairOutput, Partner, ShearMotion};
+use super::yade_shear::shear_trial;
+use crate::state::{Bond, BondState};
 
 /// Advance one YADE-comparable bond by one step.
 #[inline(always)]
@@ -53,21 +52,20 @@ pub fn apply(
         };
         return (PairOutput::default(), event);
     }
-    let cg = ContactGeometry {
+    let motion = ShearMotion {
         normal: n,
         overlap: g.overlap,
         distance: g.distance,
         r_i: g.r_i,
-        r_j: g.r_j,
-        r_eff: 0.0,
-        m_eff: 0.0,
-        rolling_inertia: 0.0,
+        partner: Partner::Sphere {
+            radius: g.r_j,
+            omega: g.omega_j,
+        },
         dv: g.dv,
         omega_i: g.omega_i,
-        omega_j: g.omega_j,
         dt: g.dt,
     };
-    let mut fs = yade_shear_trial(&cg, ks, b.shear_force, b.normal);
+    let mut fs = shear_trial(&motion, ks, b.shear_force, b.normal);
     b.normal = n;
     let mut max_fs = (shear_adhesion + fn_ * g.friction).max(0.0);
     let mut event = BondEvent::None;

@@ -1,7 +1,7 @@
 //! A space-filling curve for memory order: the Morton (Z-order) code of the
 //! cell a particle lies in, 21 bits per axis.
 
-use crate::particles::Vec3;
+use crate::math::Vec3;
 
 /// Spread the low 21 bits of `v` to every third bit.
 fn spread(v: u64) -> u64 {

@@ -6,19 +6,9 @@
 //! index. The sum is therefore the same for any number of threads, and the
 //! same whichever non-touching pairs the Verlet list holds.
 
-use crate::particles::Vec3;
+use crate::law::PairOutput;
+use crate::math::Vec3;
 use rayon::prelude::*;
-
-/// What one pair adds to its two particles.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct PairOutput {
-    /// False: the pair adds nothing this step (not touching, broken).
-    pub active: bool,
-    /// Force on `i`; `j` receives `-force_i`.
-    pub force_i: Vec3,
-    pub torque_i: Vec3,
-    pub torque_j: Vec3,
-}
 
 /// Compressed per-particle lists of pair indices. An entry is
 /// `pair << 1 | role`, role 0 when the particle is the pair's `i`.

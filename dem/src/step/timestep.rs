@@ -9,10 +9,10 @@
 //! applies 0.8 to it; leap-frog is stable below `2 sqrt(m/k)` for one
 //! spring, about `sqrt(2 m/k)` for the worst mode of a chain).
 
-use crate::bond::{Bond, BondLaw};
-use crate::contact::NormalLaw;
-use crate::material::rayleigh_time;
-use crate::world::World;
+use super::world::World;
+use crate::law::{BondLaw, NormalLaw};
+use crate::state::material::rayleigh_time;
+use crate::state::Bond;
 
 /// Safety factor on the Rayleigh time by default: 20 %, the lower end of the
 /// 20-40 % usually recommended for Hertz-Mindlin (e.g. EDEM's documentation).
@@ -53,8 +53,8 @@ pub fn bonds(world: &World) -> f64 {
     let n = p.len();
     let mut k_t = vec![0.0; n];
     let mut k_r = vec![0.0; n];
-    let parallel = matches!(world.bond_law, Some(BondLaw::Parallel { .. }));
-    for b in world.bonds.iter().filter(|b| b.state.is_intact()) {
+    let parallel = matches!(world.bond_law(), Some(BondLaw::Parallel { .. }));
+    for b in world.bonds().iter().filter(|b| b.state.is_intact()) {
         let (kt, kr) = bond_stiffness(b, p.radius[b.i as usize], p.radius[b.j as usize], parallel);
         for idx in [b.i as usize, b.j as usize] {
             k_t[idx] += kt;

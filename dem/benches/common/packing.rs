@@ -5,14 +5,75 @@
 //! A tiled packing is as dense, and has as many contacts per sphere, as its
 //! block; the side walls are removed after settling, so the blocks' edges
 //! relax slowly (negligible over the few hundred steps of a benchmark).
+//!
+//! Fixtures of the benchmarks and tests, not library API: included by
+//! `dem/benches/step.rs` and `dem/tests/common/mod.rs` through `#[path]`.
+#![allow(dead_code)]
 
-use crate::contact::ContactModel;
-use crate::material::Material;
-use crate::particles::Vec3;
-use crate::walls::{Wall, WallMotion, WallShape};
-use crate::world::{Settings, World};
+use hygrobond_dem::config::{Config, ParticlesConfig};
+use hygrobond_dem::law::{BondLaw, ContactModel};
+use hygrobond_dem::state::{Material, Wall, WallMotion, WallShape};
+use hygrobond_dem::step::timestep;
+use hygrobond_dem::{step, Par, StepParams, StepWorkspace, Vec3, World};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+
+/// The default particle material: urea prills (docs/dem.md).
+pub fn urea() -> Material {
+    ParticlesConfig::default().material()
+}
+
+/// A world with the parameters and the workspace of its steps.
+pub struct Sim {
+    pub world: World,
+    pub params: StepParams,
+    pub ws: StepWorkspace,
+}
+
+impl Sim {
+    pub fn new(world: World, params: StepParams) -> Self {
+        Self {
+            world,
+            params,
+            ws: StepWorkspace::new(),
+        }
+    }
+
+    pub fn step(&mut self) {
+        step(&mut self.world, &self.params, &mut self.ws);
+    }
+
+    /// Run the parallel passes wherever the pool has threads (for the
+    /// threads tests and benchmarks); call inside the pool.
+    pub fn parallel_from_zero(&mut self) {
+        self.params.par = Par::auto(self.world.particles.len(), 0);
+    }
+}
+
+impl Clone for Sim {
+    /// The same world and parameters, with a workspace of its own.
+    fn clone(&self) -> Self {
+        Self::new(self.world.clone(), self.params)
+    }
+}
+
+impl std::ops::Deref for Sim {
+    type Target = World;
+    fn deref(&self) -> &World {
+        &self.world
+    }
+}
+
+impl std::ops::DerefMut for Sim {
+    fn deref_mut(&mut self) -> &mut World {
+        &mut self.world
+    }
+}
+
+/// The critical time step at the default safety factors (s).
+pub fn critical_dt(w: &World) -> f64 {
+    timestep::critical(w, timestep::DEFAULT_SAFETY, timestep::DEFAULT_SPRING_SAFETY)
+}
 
 /// A settled block: its spheres' centres and the side of its square box (m).
 #[derive(Debug, Clone)]
@@ -42,16 +103,7 @@ pub fn settle_block(
     let pitch = 1.1 * d;
     let side = (per_side as f64 + 0.5) * pitch;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut w = World::new(
-        vec![material],
-        ContactModel::hertz_mindlin(),
-        Settings {
-            gravity: Vec3::new(0.0, 0.0, -9.81),
-            dt: 1.0,
-            local_damping: 0.7,
-            skin: 0.2 * d,
-        },
-    );
+    let mut w = World::new(vec![material], ContactModel::hertz_mindlin(), 0.2 * d);
     for k in 0..layers {
         let shift = if k % 2 == 0 { 0.0 } else { 0.5 * pitch };
         for j in 0..per_side {
@@ -72,12 +124,12 @@ pub fn settle_block(
     w.add_wall(plane(Vec3::new(side, 0.0, 0.0), -Vec3::x()));
     w.add_wall(plane(Vec3::zeros(), Vec3::y()));
     w.add_wall(plane(Vec3::new(0.0, side, 0.0), -Vec3::y()));
-    let dt = crate::timestep::critical(
-        &w,
-        crate::timestep::DEFAULT_SAFETY,
-        crate::timestep::DEFAULT_SPRING_SAFETY,
-    );
-    w.set_time_step(dt);
+    let dt = critical_dt(&w);
+    let params = StepParams {
+        local_damping: 0.7,
+        ..StepParams::new(dt)
+    };
+    let mut w = Sim::new(w, params);
     let budget = (0.5 / dt) as u64;
     for k in 0..budget {
         w.step();
@@ -105,17 +157,8 @@ pub fn tiled_world(
     ny: usize,
     material: Material,
     model: ContactModel,
-) -> World {
-    let mut w = World::new(
-        vec![material],
-        model,
-        Settings {
-            gravity: Vec3::new(0.0, 0.0, -9.81),
-            dt: 1.0,
-            local_damping: 0.0,
-            skin: 0.2 * 2.0 * block.radius,
-        },
-    );
+) -> Sim {
+    let mut w = World::new(vec![material], model, 0.2 * 2.0 * block.radius);
     for by in 0..ny {
         for bx in 0..nx {
             let offset = Vec3::new(bx as f64 * block.side, by as f64 * block.side, 0.0);
@@ -125,13 +168,8 @@ pub fn tiled_world(
         }
     }
     w.add_wall(plane(Vec3::zeros(), Vec3::z()));
-    let dt = crate::timestep::critical(
-        &w,
-        crate::timestep::DEFAULT_SAFETY,
-        crate::timestep::DEFAULT_SPRING_SAFETY,
-    );
-    w.set_time_step(dt);
-    w
+    let dt = critical_dt(&w);
+    Sim::new(w, StepParams::new(dt))
 }
 
 /// Bond every pair of `w` as the default configuration's kernel sizes it
@@ -139,13 +177,10 @@ pub fn tiled_world(
 /// `sigma_max` and `tau_max` (Pa); returns the number of bonds. The time
 /// step is left as it is.
 pub fn bond_with_defaults(w: &mut World, porosity: f64, sigma_max: f64, tau_max: f64) -> usize {
-    let c = crate::config::Config::default();
-    let s =
-        crate::uct::create_bonds(&c, w, porosity).expect("the default configuration sizes bonds");
+    let c = Config::default();
+    let s = hygrobond_dem::uct::create_bonds(&c, w, porosity)
+        .expect("the default configuration sizes bonds");
     let n = s.bonds.len();
-    w.set_bonds(
-        s.bonds,
-        crate::bond::BondLaw::Parallel { sigma_max, tau_max },
-    );
+    w.set_bonds(s.bonds, BondLaw::Parallel { sigma_max, tau_max });
     n
 }

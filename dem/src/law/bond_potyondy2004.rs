@@ -15,9 +15,9 @@
 //! `tau = |F_s|/A + |M_t| R_B/J > tau_max` (shear break), the tensile
 //! criterion tested first.
 
-use super::{Bond, BondEvent, BondGeometry, BondState};
-use crate::contact::tangential::rotate_onto_plane;
-use crate::gather::PairOutput;
+use super::geometry::{BondEvent, BondGeometry, PairOutput};
+use crate::math::{rotate_onto_plane, Vec3};
+use crate::state::{Bond, BondState};
 
 /// Normal and shear stress of a bond (Pa): `(sigma, tau)`.
 pub fn stresses(b: &Bond) -> (f64, f64) {
@@ -40,7 +40,7 @@ pub fn apply(
     let n = g.normal;
     let (a_i, a_j) = (g.r_i - 0.5 * g.overlap, g.r_j - 0.5 * g.overlap);
     // Carry stored vectors with the rotating normal.
-    if b.normal != crate::particles::Vec3::zeros() {
+    if b.normal != Vec3::zeros() {
         b.shear_force = rotate_onto_plane(b.shear_force, &n);
         b.bend_moment = rotate_onto_plane(b.bend_moment, &n);
         b.twist_moment = n * b.twist_moment.dot(&b.normal);

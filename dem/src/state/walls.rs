@@ -1,14 +1,15 @@
 //! Walls: infinite planes, the inside of a finite cylinder, and plates that
 //! move at a prescribed velocity or under a servo that holds a target force.
 //!
-//! A wall is the `j` of its contacts, with infinite radius and mass; its
+//! A wall is the `j` of its contacts (`Partner::Wall` in the laws); its
 //! contacts use the same contact model as particle pairs (`R* = r_i`,
 //! `m* = m_i`). The cylinder's inner face is treated as locally plane
 //! (its curvature `1/R_c` is ignored in the Hertz radius: 10 % of `1/r` for
 //! the paper's 6 mm spheres in a 61 mm cylinder, as for a faceted cylinder).
 
-use crate::contact::ContactHistory;
-use crate::particles::Vec3;
+use super::history::ContactHistory;
+use super::reindex::{permute_vec, retain_vec, Permutation, Reindex};
+use crate::math::Vec3;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -146,4 +147,50 @@ impl Wall {
 pub struct WallContact {
     pub touching: bool,
     pub history: ContactHistory,
+}
+
+/// The contacts of every wall with every particle: `of(w)[i]` is wall
+/// `w`'s contact with particle `i`.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct WallContacts {
+    per_wall: Vec<Vec<WallContact>>,
+}
+
+impl WallContacts {
+    /// Add the (empty) contacts of a new wall with `n` particles.
+    pub fn add_wall(&mut self, n: usize) {
+        self.per_wall.push(vec![WallContact::default(); n]);
+    }
+
+    /// Add a particle to every wall's contacts.
+    pub fn add_particle(&mut self) {
+        for w in &mut self.per_wall {
+            w.push(WallContact::default());
+        }
+    }
+
+    /// Wall `w`'s contacts, by particle.
+    pub fn of(&self, w: usize) -> &[WallContact] {
+        &self.per_wall[w]
+    }
+
+    pub(crate) fn of_mut(&mut self, w: usize) -> &mut [WallContact] {
+        &mut self.per_wall[w]
+    }
+
+    /// Forget every history, as if the contacts were new.
+    pub fn clear_histories(&mut self) {
+        for w in &mut self.per_wall {
+            w.iter_mut().for_each(|c| c.history = Default::default());
+        }
+    }
+}
+
+impl Reindex for WallContacts {
+    fn permute(&mut self, p: &Permutation) {
+        self.per_wall.iter_mut().for_each(|w| permute_vec(w, p));
+    }
+    fn retain(&mut self, keep: &[bool]) {
+        self.per_wall.iter_mut().for_each(|w| retain_vec(w, keep));
+    }
 }

@@ -1,17 +1,18 @@
-//! Solid bridges between particles: the bond part of the contact model.
-//!
-//! * [`BondLaw::Parallel`]: the parallel bond of Potyondy & Cundall (2004),
-//!   the bond of the paper, sized by the kernel and stiffened per unit area
-//!   by (17)-(19); acts in parallel with the contact law.
-//! * [`BondLaw::YadeCohesive`]: YADE 2023.02a's cohesive-frictional law
-//!   (docs/yade-cohesive-law.md), for the comparison with YADE only; it
-//!   replaces the contact law of its pair while it lives.
+//! Solid bridges between particles: their state. The laws that move them
+//! are [`crate::law::bond_potyondy2004`] (the paper's parallel bond) and
+//! [`crate::law::bond_yade_cohfrict`] (YADE comparison only).
 
-pub mod parallel;
-pub mod yade;
-
-use crate::particles::Vec3;
+use super::reindex::{kept_index, Permutation, Reindex};
+use crate::math::Vec3;
 use serde::{Deserialize, Serialize};
+
+/// Counters of bond events.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct BondCounts {
+    pub created: u64,
+    pub broken_tensile: u64,
+    pub broken_shear: u64,
+}
 
 /// State of a bond.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -124,51 +125,29 @@ impl Bond {
     }
 }
 
-/// The bond law and its strengths.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "law", rename_all = "kebab-case")]
-pub enum BondLaw {
-    /// Potyondy & Cundall parallel bond with breaking stresses (Pa).
-    Parallel { sigma_max: f64, tau_max: f64 },
-    /// YADE's CohFrictPhys law: adhesions `sigma_max A`, `tau_max A`, YADE's
-    /// linear contact stiffness, `ks = ks_over_kn kn`.
-    YadeCohesive {
-        sigma_max: f64,
-        tau_max: f64,
-        ks_over_kn: f64,
-    },
-}
-
-impl BondLaw {
-    /// True if, while the bond lives, it is the pair's only interaction.
-    pub fn replaces_contact(&self) -> bool {
-        matches!(self, BondLaw::YadeCohesive { .. })
+/// The bonds of a world, sorted by `(i, j)`.
+impl Reindex for Vec<Bond> {
+    fn permute(&mut self, p: &Permutation) {
+        for b in self.iter_mut() {
+            let (a, c) = (
+                p.new_of_old[b.i as usize] as u32,
+                p.new_of_old[b.j as usize] as u32,
+            );
+            if a < c {
+                (b.i, b.j) = (a, c);
+            } else {
+                (b.i, b.j) = (c, a);
+                b.flip();
+            }
+        }
+        self.sort_by_key(|b| (b.i, b.j));
     }
-}
 
-/// Inputs of a bond law for one bond in one step.
-#[derive(Debug, Clone, Copy)]
-pub struct BondGeometry {
-    /// Unit normal from `i` to `j`.
-    pub normal: Vec3,
-    /// Overlap `r_i + r_j - |x_j - x_i|` (m).
-    pub overlap: f64,
-    pub distance: f64,
-    pub r_i: f64,
-    pub r_j: f64,
-    pub dv: Vec3,
-    pub omega_i: Vec3,
-    pub omega_j: Vec3,
-    pub dt: f64,
-    /// YADE law: the pair's normal stiffness (N/m) and friction tan(phi).
-    pub contact_stiffness: f64,
-    pub friction: f64,
-}
-
-/// What a bond did this step.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BondEvent {
-    None,
-    BrokeTension,
-    BrokeShear,
+    fn retain(&mut self, keep: &[bool]) {
+        let new_index = kept_index(keep);
+        Vec::retain(self, |b| keep[b.i as usize] && keep[b.j as usize]);
+        for b in self.iter_mut() {
+            (b.i, b.j) = (new_index[b.i as usize], new_index[b.j as usize]);
+        }
+    }
 }

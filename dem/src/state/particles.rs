@@ -2,11 +2,10 @@
 //! indexed by the particle's place in memory. `id` is the particle's
 //! permanent number, kept when particles are re-ordered.
 
-use crate::forces::State;
-use nalgebra::{UnitQuaternion, Vector3};
+use super::reindex::{permute_vec, Permutation, Reindex};
+use crate::math::Vec3;
+use nalgebra::UnitQuaternion;
 use serde::{Deserialize, Serialize};
-
-pub type Vec3 = Vector3<f64>;
 
 /// All particles of a simulation.
 #[derive(Debug, Clone, Default, Serialize, Deserialize, PartialEq)]
@@ -19,8 +18,8 @@ pub struct Particles {
     pub vel: Vec<Vec3>,
     /// Angular velocity (rad/s), half-step as `vel`.
     pub omega: Vec<Vec3>,
-    /// Orientation; integrated only if the world tracks orientations
-    /// (`World::track_orientation`: no law and no output reads it).
+    /// Orientation; integrated only if the step tracks orientations
+    /// (`StepParams::track_orientation`: no law and no output reads it).
     pub orientation: Vec<UnitQuaternion<f64>>,
     /// Radius (m).
     pub radius: Vec<f64>,
@@ -38,6 +37,18 @@ pub struct Particles {
     /// Accumulated torque of the current step (N m).
     #[serde(skip)]
     pub torque: Vec<Vec3>,
+}
+
+/// The particle state the force laws read (borrowed from [`Particles`]).
+#[derive(Clone, Copy)]
+pub struct ParticleView<'a> {
+    pub pos: &'a [Vec3],
+    pub vel: &'a [Vec3],
+    pub omega: &'a [Vec3],
+    pub radius: &'a [f64],
+    pub mass: &'a [f64],
+    pub inertia: &'a [f64],
+    pub material: &'a [u16],
 }
 
 impl Particles {
@@ -73,9 +84,22 @@ impl Particles {
         self.torque.resize(self.len(), Vec3::zeros());
     }
 
+    /// The state the force laws read.
+    pub fn view(&self) -> ParticleView<'_> {
+        ParticleView {
+            pos: &self.pos,
+            vel: &self.vel,
+            omega: &self.omega,
+            radius: &self.radius,
+            mass: &self.mass,
+            inertia: &self.inertia,
+            material: &self.material,
+        }
+    }
+
     /// The state the force laws read, beside the force and torque sums.
-    pub fn split_sums(&mut self) -> (State<'_>, &mut [Vec3], &mut [Vec3]) {
-        let state = State {
+    pub fn split_sums(&mut self) -> (ParticleView<'_>, &mut [Vec3], &mut [Vec3]) {
+        let view = ParticleView {
             pos: &self.pos,
             vel: &self.vel,
             omega: &self.omega,
@@ -84,7 +108,7 @@ impl Particles {
             inertia: &self.inertia,
             material: &self.material,
         };
-        (state, &mut self.force, &mut self.torque)
+        (view, &mut self.force, &mut self.torque)
     }
 
     /// Total kinetic energy, translation and rotation (J).
@@ -104,32 +128,33 @@ impl Particles {
             .map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
             .sum()
     }
+}
 
-    /// Re-order all arrays by `perm` (new index k holds old particle `perm[k]`).
-    pub fn permute(&mut self, perm: &[usize]) {
-        fn apply<T: Clone>(v: &mut Vec<T>, perm: &[usize]) {
-            let old = std::mem::take(v);
-            v.extend(perm.iter().map(|&k| old[k].clone()));
-        }
-        apply(&mut self.id, perm);
-        apply(&mut self.pos, perm);
-        apply(&mut self.vel, perm);
-        apply(&mut self.omega, perm);
-        apply(&mut self.orientation, perm);
-        apply(&mut self.radius, perm);
-        apply(&mut self.mass, perm);
-        apply(&mut self.inertia, perm);
-        apply(&mut self.material, perm);
-        apply(&mut self.kinematic, perm);
-        apply(&mut self.force, perm);
-        apply(&mut self.torque, perm);
+impl Reindex for Particles {
+    fn permute(&mut self, p: &Permutation) {
+        permute_vec(&mut self.id, p);
+        permute_vec(&mut self.pos, p);
+        permute_vec(&mut self.vel, p);
+        permute_vec(&mut self.omega, p);
+        permute_vec(&mut self.orientation, p);
+        permute_vec(&mut self.radius, p);
+        permute_vec(&mut self.mass, p);
+        permute_vec(&mut self.inertia, p);
+        permute_vec(&mut self.material, p);
+        permute_vec(&mut self.kinematic, p);
+        permute_vec(&mut self.force, p);
+        permute_vec(&mut self.torque, p);
     }
 
-    /// Keep only the particles with `keep[i]`, in their order; identifiers
-    /// are renumbered `0..len` (removal happens before any output).
-    pub fn retain(&mut self, keep: &[bool]) {
-        let perm: Vec<usize> = (0..self.len()).filter(|&i| keep[i]).collect();
-        self.permute(&perm);
+    /// Identifiers are renumbered `0..len` (removal happens before any output).
+    fn retain(&mut self, keep: &[bool]) {
+        let order: Vec<usize> = (0..self.len()).filter(|&i| keep[i]).collect();
+        // A partial order: only `old_of_new` is read by `permute_vec`.
+        let p = Permutation {
+            old_of_new: order,
+            new_of_old: Vec::new(),
+        };
+        self.permute(&p);
         for (k, id) in self.id.iter_mut().enumerate() {
             *id = k as u32;
         }

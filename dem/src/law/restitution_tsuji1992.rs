@@ -1,4 +1,6 @@
-//! Damping that gives a target coefficient of restitution.
+//! Damping that gives a target coefficient of restitution: the dashpots
+//! of Tsuji, Tanaka & Ishida (1992) and of the linear spring, and the exact
+//! map from restitution to their coefficients.
 //!
 //! For Hertz contacts with damping force `-eta sqrt(K m*) delta^(1/4) d(delta)/dt`
 //! (`K = 4/3 E* sqrt(R*)`, Tsuji et al. 1992) and for linear springs with
@@ -10,6 +12,20 @@
 //! fourth-order Runge-Kutta solution of that equation, so the simulated
 //! restitution equals the target (to the collision's time-step error),
 //! rather than the approximate closed forms used by many codes.
+
+/// The Hertz dashpot of Tsuji et al. (1992),
+/// `eta sqrt(K m*) delta^(1/4) d(delta)/dt` (N), with `root_delta = sqrt(delta)`
+/// and `K = 4/3 E* sqrt(R*)`.
+#[inline(always)]
+pub fn hertz_dashpot(eta: f64, k: f64, m_eff: f64, root_delta: f64, rate: f64) -> f64 {
+    eta * (k * m_eff).sqrt() * root_delta.sqrt() * rate
+}
+
+/// The linear dashpot `2 zeta sqrt(k m*) d(delta)/dt` (N).
+#[inline(always)]
+pub fn linear_dashpot(two_zeta: f64, k: f64, m_eff: f64, rate: f64) -> f64 {
+    two_zeta * (k * m_eff).sqrt() * rate
+}
 
 /// Exponents `(p, q)` of the dimensionless collision.
 #[derive(Debug, Clone, Copy)]

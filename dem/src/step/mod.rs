@@ -1,0 +1,169 @@
+//! Layer 2: the time step. [`step`] advances a [`World`] by one step under
+//! the caller's [`StepParams`], with the caller's [`StepWorkspace`].
+//!
+//! # The step, top to bottom
+//!
+//! This is the only description of the step order; docs/dem.md and the
+//! crate documentation link here.
+//!
+//! 1. **Space-filling-curve sort** (every `sort_every` steps, and at step
+//!    0): particles re-ordered along a Morton curve of the neighbour cells
+//!    ([`curve`]), their contacts, wall contacts and bonds with them (every
+//!    store implements [`crate::state::Reindex`]). Forces the next rebuild.
+//! 2. **Workspace**: if the world's generation changed (particles added,
+//!    removed or re-ordered, bonds set), the workspace rebuilds the pair
+//!    coefficients, the bond set (constants, slots, adjacency) and the links.
+//! 3. **Neighbour search** ([`neighbour`]): a cell list (cells of
+//!    `2 r_max + skin`) rebuilds the Verlet list of pairs within
+//!    `r_i + r_j + skin` when some particle has moved more than half the
+//!    skin. The list is sorted by `(i, j)`; contact histories are carried
+//!    to the new list by a merge; the bond set re-links its bonds.
+//! 4. **Contact forces**: each candidate pair on its own
+//!    ([`interactions::SphereContacts`]; pairs whose bond replaces the
+//!    contact, as in the YADE law, and pairs beyond reach by their squared
+//!    distance are skipped before any square root), summed by
+//!    [`accumulate::accumulate`]: on one thread each result is added to its
+//!    two particles at once; on the pool each pair writes its own slot and
+//!    a deterministic per-particle gather ([`gather`]) adds them in list
+//!    order, the same order: bit-identical for any number of threads
+//!    (tested, `dem/tests/memory_order.rs`).
+//! 5. **Bond forces**: the same, per bond ([`bond_set::BondSet`]); then the
+//!    break events are counted and the pairs of ended YADE bonds released.
+//! 6. **Wall forces**, per particle and wall; each wall sums its reactions
+//!    in particle order.
+//! 7. **Integration** ([`integrate`]): leap-frog (velocities at half steps),
+//!    gravity, optional local (non-viscous) damping
+//!    `a_k *= 1 - alpha sign(a_k (v_k + a_k dt/2))` on every translational
+//!    and rotational component (YADE's form). Orientations are integrated
+//!    only with `track_orientation` (no force law reads them).
+//! 8. **Walls move**: fixed, prescribed velocity, or servo to a target force.
+//!
+//! Once warmed up, the step allocates nothing (`dem/tests/no_alloc_loop.rs`);
+//! the curve sort allocates its permutation.
+
+pub mod accumulate;
+pub mod bond_set;
+pub mod curve;
+pub mod gather;
+pub mod integrate;
+pub mod interactions;
+pub mod neighbour;
+pub mod params;
+pub mod timers;
+pub mod timestep;
+pub mod workspace;
+pub mod world;
+
+pub use params::{Par, StepParams, DEFAULT_PARALLEL_MIN_PARTICLES, STANDARD_GRAVITY};
+pub use workspace::StepWorkspace;
+pub use world::World;
+
+use crate::math::Vec3;
+use crate::state::WallContact;
+use accumulate::accumulate;
+use interactions::{PairSums, SphereContacts, WallContactsOf, WallOutput, WallSums};
+use timers::{Clock, Stage};
+
+/// Advance `world` by one step (see the module documentation for the order).
+pub fn step(world: &mut World, params: &StepParams, ws: &mut StepWorkspace) {
+    let mut clock = Clock::start();
+    let dt = params.dt;
+    // 1. Sort; 2. workspace; 3. neighbour search.
+    if params.sort_every > 0 && world.steps % params.sort_every == 0 {
+        world.sort_along_curve();
+    }
+    ws.sync(world);
+    if world.contacts.needs_rebuild(&world.particles.pos) {
+        let p = &world.particles;
+        neighbour::rebuild(&mut world.contacts, &mut ws.cells, &p.pos, &p.radius);
+        ws.relink(world);
+    }
+    world
+        .particles
+        .force
+        .iter_mut()
+        .for_each(|f| *f = Vec3::zeros());
+    world
+        .particles
+        .torque
+        .iter_mut()
+        .for_each(|t| *t = Vec3::zeros());
+    ws.times.lap(Stage::Neighbours, &mut clock);
+
+    // 4. Contact forces.
+    let model = world.contact_model;
+    let (view, force, torque) = world.particles.split_sums();
+    let contacts = SphereContacts {
+        view,
+        coeffs: &ws.coeffs,
+        model,
+        dt,
+    };
+    let store = &mut world.contacts;
+    accumulate(
+        params.par,
+        &contacts,
+        (&mut store.pairs[..], &mut store.histories[..]),
+        &mut ws.pair_out,
+        &mut PairSums {
+            force: &mut *force,
+            torque: &mut *torque,
+            adjacency: &ws.pair_adjacency,
+        },
+    );
+    ws.times.lap(Stage::Contacts, &mut clock);
+
+    // 5. Bond forces.
+    ws.bond_set.pass(
+        params.par,
+        world.bond_law,
+        dt,
+        &mut world.bonds,
+        view,
+        &mut *force,
+        &mut *torque,
+        &mut world.bond_counts,
+        &mut store.pairs,
+    );
+    ws.times.lap(Stage::Bonds, &mut clock);
+
+    // 6. Walls.
+    if let Par::Rayon(_) = params.par {
+        ws.wall_out.resize(view.pos.len(), WallOutput::default());
+    }
+    for (w, wall) in world.walls.iter_mut().enumerate() {
+        wall.force = Vec3::zeros();
+        wall.stiffness = 0.0;
+        let contacts = world.wall_contacts.of_mut(w);
+        if !wall.active {
+            contacts
+                .iter_mut()
+                .filter(|c| c.touching)
+                .for_each(|c| *c = WallContact::default());
+            continue;
+        }
+        let law = WallContactsOf {
+            view,
+            coeffs: &ws.coeffs,
+            model,
+            dt,
+            wall: *wall,
+        };
+        let mut sums = WallSums {
+            force: &mut *force,
+            torque: &mut *torque,
+            wall,
+        };
+        accumulate(params.par, &law, contacts, &mut ws.wall_out, &mut sums);
+    }
+    ws.times.lap(Stage::Walls, &mut clock);
+
+    // 7. Integration; 8. walls move.
+    integrate::integrate(&mut world.particles, params);
+    for w in &mut world.walls {
+        w.advance(dt);
+    }
+    world.time += dt;
+    world.steps += 1;
+    ws.times.lap(Stage::Integration, &mut clock);
+}
