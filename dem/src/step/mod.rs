@@ -34,8 +34,12 @@
 //! 7. **Integration** ([`integrate`]): leap-frog (velocities at half steps),
 //!    gravity, optional local (non-viscous) damping
 //!    `a_k *= 1 - alpha sign(a_k (v_k + a_k dt/2))` on every translational
-//!    and rotational component (YADE's form). Orientations are integrated
-//!    only with `track_orientation` (no force law reads them).
+//!    and rotational component (YADE's form). Orientations (unit
+//!    quaternions) are integrated only with `track_orientation`: no force
+//!    law and no output reads them (as in LIGGGHTS' `atom_style sphere`),
+//!    and the update costs a `sincos` per particle, about a fifth of a
+//!    YADE-comparable crush step. Tracking them changes no other number
+//!    (tested).
 //! 8. **Walls move**: fixed, prescribed velocity, or servo to a target force.
 //!
 //! Once warmed up, the step allocates nothing (`dem/tests/no_alloc_loop.rs`);
