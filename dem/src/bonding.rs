@@ -3,11 +3,11 @@
 //! bridge and the bond radius by (2)-(14), and the kernel's (17)-(19)
 //! ([`hygrobond_kernel::stiffness`]) its stiffnesses per area.
 
-use crate::bond::Bond;
 use crate::config::{key, BondConfig, Config, MoistureConfig, Validity};
 use crate::error::{permissive_would_help, DemError};
-use crate::neighbour::NeighbourList;
-use crate::world::World;
+use crate::state::Bond;
+use crate::step::neighbour::pairs_within;
+use crate::step::World;
 use hygrobond_kernel::sizing::{BondInputs, BondSizer};
 use hygrobond_kernel::stiffness::{normal_stiffness_per_area, shear_stiffness_per_area};
 use hygrobond_kernel::{KernelError, Param};
@@ -178,11 +178,10 @@ impl BondingPlan {
     pub fn bonds(&self, world: &World) -> Result<BondSummary, DemError> {
         let p = &world.particles;
         let d_max = p.radius.iter().cloned().fold(0.0, f64::max) * 2.0;
-        let mut search = NeighbourList::new(self.range_over_dp * d_max);
-        search.rebuild(&p.pos, &p.radius);
+        let pairs = pairs_within(&p.pos, &p.radius, self.range_over_dp * d_max);
         let mut bonds = Vec::new();
         let mut liquid = 0.0;
-        for pair in &search.pairs {
+        for pair in &pairs {
             let (i, j) = (pair.i as usize, pair.j as usize);
             let (ri, rj) = (p.radius[i], p.radius[j]);
             let gap = (p.pos[j] - p.pos[i]).norm() - ri - rj;

@@ -50,7 +50,7 @@ pub struct RunConfig {
 
 impl RunConfig {
     /// The contact model of the run.
-    pub fn contact_model(&self) -> crate::contact::ContactModel {
+    pub fn contact_model(&self) -> crate::law::ContactModel {
         self.numerics.contact_model.model(self.bond.yade_ks_over_kn)
     }
 }

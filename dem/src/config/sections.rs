@@ -5,8 +5,7 @@
 //! sections that hold keys of both (`[test]`, `[numerics]`) are split in
 //! two structs, one on each side.
 
-use crate::contact::ContactModel;
-use crate::contact::{NormalLaw, RollingLaw, TangentialLaw};
+use crate::law::ContactModel;
 use serde::{Deserialize, Serialize};
 
 /// Particle material and size. Defaults: urea prills.
@@ -33,6 +32,21 @@ pub struct ParticlesConfig {
     pub rolling_damping: f64,
     /// Number of spheres; 0 = from the cylinder volume and `test.fill_solid_fraction`.
     pub count: usize,
+}
+
+impl ParticlesConfig {
+    /// The particle material of this section (default: urea prills).
+    pub fn material(&self) -> crate::state::Material {
+        crate::state::Material {
+            density: self.density_kg_m3,
+            youngs_modulus: self.youngs_modulus_pa,
+            poisson_ratio: self.poisson_ratio,
+            restitution: self.restitution,
+            sliding_friction: self.sliding_friction,
+            rolling_friction: self.rolling_friction,
+            rolling_damping: self.rolling_damping,
+        }
+    }
 }
 
 impl Default for ParticlesConfig {
@@ -301,11 +315,7 @@ impl ContactModelKind {
     pub fn model(self, ks_over_kn: f64) -> ContactModel {
         match self {
             ContactModelKind::HertzMindlin => ContactModel::hertz_mindlin(),
-            ContactModelKind::YadeLinear => ContactModel {
-                normal: NormalLaw::YadeLinear,
-                tangential: TangentialLaw::YadeIncremental { ks_over_kn },
-                rolling: RollingLaw::None,
-            },
+            ContactModelKind::YadeLinear => ContactModel::yade_linear(ks_over_kn),
         }
     }
 }
@@ -343,14 +353,14 @@ pub struct RunNumerics {
 impl Default for RunNumerics {
     fn default() -> Self {
         Self {
-            time_step_safety: crate::timestep::DEFAULT_SAFETY,
-            spring_time_step_safety: crate::timestep::DEFAULT_SPRING_SAFETY,
+            time_step_safety: crate::step::timestep::DEFAULT_SAFETY,
+            spring_time_step_safety: crate::step::timestep::DEFAULT_SPRING_SAFETY,
             time_step_s: 0.0,
             local_damping_crush: 0.0,
             contact_model: ContactModelKind::HertzMindlin,
             threads: 0,
             track_orientation: false,
-            parallel_min_particles: crate::world::DEFAULT_PARALLEL_MIN_PARTICLES,
+            parallel_min_particles: crate::step::DEFAULT_PARALLEL_MIN_PARTICLES,
         }
     }
 }

@@ -5,14 +5,12 @@
 //! [`Checkpoint`], from which later runs continue (`--from-checkpoint`).
 
 use super::fill::fill_cylinder;
-use super::uct::{area, mean_speed, plate_z, Observer};
+use super::uct::{area, mean_speed, plate_z, step_params, Observer};
 use crate::config::{Config, PackingConfig, ParticlesConfig, WallsConfig};
 use crate::error::DemError;
-use crate::material::Material;
-use crate::particles::Vec3;
-use crate::timestep;
-use crate::walls::{Wall, WallMotion, WallShape};
-use crate::world::{Settings, World};
+use crate::math::Vec3;
+use crate::state::{Material, Wall, WallMotion, WallShape};
+use crate::step::{step, timestep, Par, StepWorkspace, World};
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 
@@ -59,7 +57,7 @@ impl Checkpoint {
 /// The materials of the test: the particles', then the walls'.
 fn materials(p: &ParticlesConfig, w: &WallsConfig) -> Vec<Material> {
     vec![
-        Material::of_particles(p),
+        p.material(),
         Material {
             density: p.density_kg_m3,
             youngs_modulus: w.youngs_modulus_pa,
@@ -94,19 +92,11 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     let mut world = World::new(
         materials(&pk.particles, &pk.walls),
         c.run.contact_model(),
-        Settings {
-            gravity: Vec3::new(0.0, 0.0, -9.81),
-            dt: 1.0,
-            local_damping: pk.numerics.local_damping_settle,
-            skin: pk.numerics.skin_over_dp * d,
-        },
+        pk.numerics.skin_over_dp * d,
     );
     for (x, r) in fill.centres.iter().zip(&fill.radii) {
         world.add_sphere(*x, *r, 0);
     }
-    world.sort_every_steps = pk.numerics.sort_every_steps;
-    world.track_orientation = n.track_orientation;
-    world.parallel_min_particles = n.parallel_min_particles;
     let top = fill.height.max(pk.test.cylinder_height_m) + d;
     let bottom = world.add_wall(Wall::new(
         WallShape::Plane {
@@ -146,7 +136,14 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     } else {
         timestep::critical(&world, n.time_step_safety, n.spring_time_step_safety)
     };
-    world.set_time_step(dt);
+    let mut params = step_params(
+        pk.numerics.sort_every_steps,
+        n,
+        &world,
+        dt,
+        pk.numerics.local_damping_settle,
+    );
+    let mut ws = StepWorkspace::new();
 
     // Settle under gravity.
     let budget = (2.0 / dt) as u64;
@@ -154,7 +151,7 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     let min_steps = (0.05 / dt) as u64;
     let mut settled = false;
     for k in 0..budget {
-        world.step();
+        step(&mut world, &params, &mut ws);
         if k % 200 == 0 {
             let v = mean_speed(&world);
             obs.progress(k, &format!("mean speed {v:.2e} m/s"));
@@ -169,6 +166,7 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     // stand out above the cylinder height are removed.
     let rim = pk.test.cylinder_height_m;
     let struck_off = world.remove_particles(|x, r| x.z + r > rim);
+    params.par = Par::auto(world.particles.len(), n.parallel_min_particles);
     let t_settle = t_start.elapsed().as_secs_f64();
 
     // Pre-compress: servo the plate down to the target force and hold.
@@ -192,7 +190,7 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     let mut held = 0u64;
     let hold_steps = (0.02 / dt) as u64;
     for k in 0..budget {
-        world.step();
+        step(&mut world, &params, &mut ws);
         let load = world.walls[plate].normal_load();
         let ok = (load - target).abs() <= pk.test.servo_tolerance * target;
         held = if ok { held + 1 } else { 0 };
@@ -210,11 +208,10 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     let height = plate_z(&world, &rig);
     let porosity = 1.0 - world.particles.volume() / (area(pk) * height);
     obs.snapshot("precompressed", &world);
-    world.sync_contacts();
     let cp = Checkpoint {
         packing: *pk,
         steps_before: world.steps,
-        time_step_s: world.settings.dt,
+        time_step_s: params.dt,
         world,
         rig,
         porosity,

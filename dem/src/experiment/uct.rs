@@ -12,13 +12,12 @@
 pub use super::checkpoint::{particle_count, prepare_packing, Checkpoint, Rig};
 pub use crate::bonding::{create_bonds, BondSummary};
 
-use crate::bond::BondLaw;
-use crate::config::{BondModel, Config, PackingConfig, RunConfig};
+use crate::config::{BondModel, Config, PackingConfig, RunConfig, RunNumerics};
 use crate::error::DemError;
-use crate::particles::Vec3;
-use crate::timestep;
-use crate::walls::WallMotion;
-use crate::world::World;
+use crate::law::BondLaw;
+use crate::math::Vec3;
+use crate::state::WallMotion;
+use crate::step::{step, timestep, Par, StepParams, StepWorkspace, World, STANDARD_GRAVITY};
 use serde::Serialize;
 use std::time::Instant;
 
@@ -107,6 +106,26 @@ pub(super) fn mean_speed(w: &World) -> f64 {
     p.vel.iter().map(|v| v.norm()).sum::<f64>() / p.len() as f64
 }
 
+/// How the steps of the test run: time step `dt`, local damping `damping`,
+/// the curve-sort interval of the packing, the run's numerics and the
+/// parallelism for this world (call inside the thread pool).
+pub(super) fn step_params(
+    sort_every: u64,
+    n: &RunNumerics,
+    world: &World,
+    dt: f64,
+    damping: f64,
+) -> StepParams {
+    StepParams {
+        dt,
+        gravity: STANDARD_GRAVITY,
+        local_damping: damping,
+        sort_every,
+        track_orientation: n.track_orientation,
+        par: Par::auto(world.particles.len(), n.parallel_min_particles),
+    }
+}
+
 pub(super) fn plate_z(w: &World, rig: &Rig) -> f64 {
     w.walls[rig.plate].plane_point().map(|p| p.z).unwrap_or(0.0)
 }
@@ -147,17 +166,11 @@ pub fn crush_from(
     let rig = cp.rig;
     let cp_settled = cp.settled;
     let struck_off = cp.struck_off;
+    let cp_dt = cp.time_step_s;
     let mut world = cp.world;
-    // How to run, not what: from the configuration of this run.
-    world.track_orientation = run.numerics.track_orientation;
-    world.parallel_min_particles = run.numerics.parallel_min_particles;
-    let model = run.contact_model();
-    if world.contact_model != model {
-        // A checkpoint continued with another contact model: its histories
-        // mean something else, so every contact starts afresh.
-        world.contact_model = model;
-        world.clear_contact_histories();
-    }
+    // A checkpoint continued with another contact model: its histories
+    // mean something else, so every contact starts afresh.
+    world.set_contact_model(run.contact_model());
     let t_bonds = Instant::now();
     let summary = create_bonds(c, &world, cp.porosity)?;
     let pore_volume = cp.porosity * area(&c.packing) * cp.sample_height_m;
@@ -173,24 +186,30 @@ pub fn crush_from(
     }
     world.set_bonds(bonds, law);
     let n = &run.numerics;
-    if n.time_step_s > 0.0 {
-        world.set_time_step(n.time_step_s);
+    let dt = if n.time_step_s > 0.0 {
+        n.time_step_s
     } else {
-        let dt = world.settings.dt.min(timestep::critical(
+        cp_dt.min(timestep::critical(
             &world,
             n.time_step_safety,
             n.spring_time_step_safety,
-        ));
-        world.set_time_step(dt);
-    }
+        ))
+    };
+    // How to run, not what: from the configuration of this run.
+    let params = step_params(
+        c.packing.numerics.sort_every_steps,
+        n,
+        &world,
+        dt,
+        n.local_damping_crush,
+    );
+    let mut ws = StepWorkspace::new();
     obs.snapshot("bonded", &world);
     times.bonds = t_bonds.elapsed().as_secs_f64();
 
     // Unload: lift the plate until it is free; then remove the mould.
     let t_crush = Instant::now();
-    let dt = world.settings.dt;
     let v = run.crush.plate_speed_m_s;
-    world.settings.local_damping = n.local_damping_crush;
     world.walls[rig.plate].motion = WallMotion::Velocity {
         velocity: Vec3::new(0.0, 0.0, v),
     };
@@ -198,7 +217,7 @@ pub fn crush_from(
     let budget = (0.5 * cp.sample_height_m / v / dt) as u64 + 10;
     obs.phase("unload", budget);
     for k in 0..budget {
-        world.step();
+        step(&mut world, &params, &mut ws);
         if world.walls[rig.plate].normal_load() == 0.0 && world.walls[rig.plate].stiffness == 0.0 {
             break;
         }
@@ -222,7 +241,7 @@ pub fn crush_from(
     let (mut peak, mut peak_disp) = (0.0f64, 0.0f64);
     let mut peak_world_saved = false;
     for k in 0..budget {
-        world.step();
+        step(&mut world, &params, &mut ws);
         let disp = z0 - plate_z(&world, &rig);
         let force = world.walls[rig.plate].normal_load();
         if force > peak {
@@ -231,7 +250,7 @@ pub fn crush_from(
             peak_world_saved = false;
         }
         if k % run.output.record_every_steps == 0 {
-            let intact = world.bonds.iter().filter(|b| b.state.is_intact()).count() as u64;
+            let intact = world.bonds().iter().filter(|b| b.state.is_intact()).count() as u64;
             curve.push(CurvePoint {
                 step: world.steps,
                 time_s: world.time,
@@ -287,7 +306,7 @@ pub fn crush_from(
         mean_bond_radius_over_dp: mean_rb / d,
         inertial_number: inertial,
         steps: world.steps,
-        time_step_s: world.settings.dt,
+        time_step_s: dt,
         wall_time_s: started.elapsed().as_secs_f64(),
         settled: cp_settled,
         struck_off,
