@@ -5,7 +5,7 @@
 //!
 //! `cargo run --release -p hygrobond --example perf_report`
 
-use hygrobond::plot::{xy_chart_with, ChartOptions, Series, Style};
+use hygrobond::report::plot::{xy_chart_with, ChartOptions, Series, Style};
 use std::fmt::Write as _;
 use std::path::Path;
 

@@ -7,7 +7,7 @@
 //! the YADE-comparable crush of that run: its time step, plate speed, crush
 //! and stop rule, damping, gravity and materials.
 
-use crate::cli_error::CliError;
+use crate::error::CliError;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::uct::{self, Checkpoint};
 use hygrobond_dem::walls::WallShape;

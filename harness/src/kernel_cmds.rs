@@ -1,7 +1,7 @@
 //! The subcommands that expose the kernel: `bridge`, `bond`, `moisture`.
 //! Each returns a JSON object; `main` prints it or a text rendering.
 
-use crate::cli_error::{alias, alias_scaled, finite, from_kernel, in_range, Alias, CliError};
+use crate::error::{alias, alias_scaled, finite, from_kernel, in_range, Alias, CliError};
 use hygrobond_kernel::policy::SATURATION_VALIDITY;
 use hygrobond_kernel::sizing::{BondInputs, BondSizer, FillingAngleMethod};
 use hygrobond_kernel::{

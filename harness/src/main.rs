@@ -1,8 +1,9 @@
 //! `hygrobond`: the command line of the hygrobond toolkit.
 
 use clap::{Parser, Subcommand, ValueEnum};
-use hygrobond::cli_error::CliError;
-use hygrobond::{fit_cubic, kernel_cmds, uct_cmd};
+use hygrobond::error::CliError;
+use hygrobond::run::uct as uct_cmd;
+use hygrobond::{fit_cubic, kernel_cmds};
 use hygrobond_kernel::sizing::FillingAngleMethod;
 use std::process::ExitCode;
 
@@ -145,9 +146,9 @@ enum Command {
         json: bool,
     },
     /// Sensitivity sweep of the compression test (paper, Figures 6-8): strength against one parameter
-    Sweep(hygrobond::sweep::SweepCli),
+    Sweep(hygrobond::run::sweep::SweepCli),
     /// Calibrate sigma_max, tau_max and t63 from two compression tests (paper, section 4)
-    Calibrate(hygrobond::calibrate::CalibrateCli),
+    Calibrate(hygrobond::run::calibrate::CalibrateCli),
     /// Compare with the YADE references: capillary bridges, two-sphere bond, packing strength
     Compare {
         #[command(subcommand)]
@@ -311,35 +312,34 @@ fn run(cli: Cli) -> Result<(), CliError> {
         }
         Command::Compare { what } => match what {
             CompareWhat::Capillary { json, out } => {
-                hygrobond::compare_capillary::run(
-                    &hygrobond::compare_capillary::CapillaryCompareOptions { json, out },
+                hygrobond::verify::capillary::analyse::run(
+                    &hygrobond::verify::capillary::analyse::CapillaryCompareOptions { json, out },
                 )?;
             }
             CompareWhat::Bond { json, out } => {
-                hygrobond::compare_bond::run(&hygrobond::compare_bond::BondCompareOptions {
-                    json,
-                    out,
-                })?;
+                hygrobond::verify::bond::analyse::run(
+                    &hygrobond::verify::bond::analyse::BondCompareOptions { json, out },
+                )?;
             }
             CompareWhat::Packing { json } => {
                 // Prints its own tables or JSON, as the other comparisons do.
-                hygrobond::compare_packing::run(
-                    &hygrobond::compare_packing::PackingCompareOptions { json },
+                hygrobond::verify::packing::analyse::run(
+                    &hygrobond::verify::packing::analyse::PackingCompareOptions { json },
                 )?;
             }
         },
         Command::Reference { what } => match what {
             ReferenceWhat::Regenerate { quick, json, out } => {
-                hygrobond::reference_cmd::regenerate(
-                    &hygrobond::reference_cmd::RegenerateOptions { quick, json, out },
+                hygrobond::reference::regenerate::regenerate(
+                    &hygrobond::reference::regenerate::RegenerateOptions { quick, json, out },
                 )?;
             }
         },
         Command::Sweep(cli) => {
-            hygrobond::sweep::run_cli(&cli)?;
+            hygrobond::run::sweep::run_cli(&cli)?;
         }
         Command::Calibrate(cli) => {
-            hygrobond::calibrate::run_cli(&cli)?;
+            hygrobond::run::calibrate::run_cli(&cli)?;
         }
         Command::FitCubic { write, json } => {
             let fit = fit_cubic::fit();

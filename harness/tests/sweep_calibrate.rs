@@ -2,8 +2,8 @@
 //! `configs/small.toml` (about 100 spheres of 6 mm), so that the whole file
 //! runs in about a minute or two in release on 2 cores.
 
-use hygrobond::calibrate::{self, CalibrateOptions, Conditions};
-use hygrobond::sweep::{self, Parallelism, SweepKind, SweepOptions};
+use hygrobond::run::calibrate::{self, CalibrateOptions, Conditions};
+use hygrobond::run::sweep::{self, Parallelism, SweepKind, SweepOptions};
 use hygrobond_dem::config::Config;
 use hygrobond_dem::uct::{self, Silent};
 use std::time::Instant;

@@ -1,7 +1,7 @@
 //! Our DEM's YADE-cohesive bond part (`dem/src/bond/yade.rs`, driven by
 //! `World::step`) against YADE 2023.02a's two-sphere runs
 //! (`reference-data/cohesive_two_sphere.csv`, `_summary.csv`;
-//! docs/yade-cohesive-law.md). The replay is `hygrobond::compare_bond`:
+//! docs/yade-cohesive-law.md). The replay is `hygrobond::verify::bond`:
 //! same spheres, time step and kinematic loading, YADE's interaction values
 //! mapped onto our parameters (see that module).
 //!
@@ -21,7 +21,7 @@
 //! velocity of step n - 1) or a stiffness off by 10 ppm fails it: the last
 //! two tests show that.
 
-use hygrobond::compare_bond::{self, OurLaw, YadeCase, RTOL};
+use hygrobond::verify::bond::analyse::{self as compare_bond, OurLaw, YadeCase, RTOL};
 use hygrobond_tests::reference_path;
 
 fn cases() -> Vec<YadeCase> {

@@ -1,7 +1,7 @@
 //! `hygrobond uct`: the paper's compression test with its outputs (CSV
 //! curve, VTK moments, checkpoint, effective configuration, JSON summary).
 
-use crate::cli_error::CliError;
+use crate::error::CliError;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::uct::{self, Checkpoint, Observer, UctResult};
 use hygrobond_dem::world::World;

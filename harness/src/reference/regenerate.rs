@@ -17,7 +17,7 @@
 //! `[reference.parameters]`, e.g. wall-clock times) are not compared.
 //! Non-numeric fields must be equal as text; an empty field must stay empty.
 
-use crate::cli_error::CliError;
+use crate::error::CliError;
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};

@@ -37,8 +37,8 @@
 //! most a factor 100 before a bracket exists. Targets that no parameter in
 //! range reaches are errors that name the input.
 
-use crate::cli_error::{alias, finite, from_kernel, CliError};
-use crate::uct_cmd::{merge_with_checkpoint, with_threads};
+use crate::error::{alias, finite, from_kernel, CliError};
+use crate::run::uct::{merge_with_checkpoint, with_threads};
 use hygrobond_dem::config::Config;
 use hygrobond_dem::uct::{self, Checkpoint, Silent};
 use hygrobond_kernel::policy::SATURATION_VALIDITY;
@@ -372,7 +372,7 @@ fn check_inputs(o: &CalibrateOptions) -> Result<(), CliError> {
         ));
     }
     if let Some(s) = c.saturation {
-        crate::cli_error::in_range(
+        crate::error::in_range(
             "--saturation",
             finite("--saturation", s)?,
             SATURATION_VALIDITY,
@@ -781,7 +781,7 @@ pub const DEFAULT_OUT: &str = "out/calibrated.toml";
 /// `hygrobond calibrate`: calibrate, write the material file (and the
 /// iterations as CSV beside it), print the result.
 pub fn run_cli(a: &CalibrateCli) -> Result<Calibration, CliError> {
-    let config = crate::uct_cmd::load_config(a.config.as_deref(), &a.set, a.seed)?;
+    let config = crate::run::uct::load_config(a.config.as_deref(), &a.set, a.seed)?;
     let mut o = CalibrateOptions::new(config, a.sigma1_pa, a.t1_h, a.sigma2_pa, a.t2_h);
     o.shear_to_normal_ratio = a.shear_to_normal_ratio;
     o.conditions = a.conditions;

@@ -31,9 +31,9 @@
 //! branch (down to the deep overlaps of the reference grid, `a/dp = -0.45`)
 //! and over the unstable branch (equal filling angle only).
 
-use crate::cli_error::CliError;
-use crate::plot::{self, Series, Style};
-use crate::reference_cmd::{parse_f64, read_csv, reference_dir, CsvTable};
+use crate::error::CliError;
+use crate::reference::regenerate::{parse_f64, read_csv, reference_dir, CsvTable};
+use crate::report::plot::{self, Series, Style};
 use hygrobond_kernel::{capillary, cubic, toroidal, Validity};
 use serde::Serialize;
 use std::path::{Path, PathBuf};

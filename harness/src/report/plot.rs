@@ -24,7 +24,7 @@
 //!   depend on the fonts of the machine.
 //! * Errors are [`CliError`]s naming the output path.
 
-use crate::cli_error::CliError;
+use crate::error::CliError;
 use plotters::chart::SeriesAnno;
 use plotters::coord::ranged1d::{AsRangedCoord, Ranged, ValueFormatter};
 use plotters::prelude::*;
@@ -32,7 +32,7 @@ use std::path::Path;
 use std::sync::Once;
 
 /// DejaVu Sans 2.37 (Bitstream Vera licence, see assets/DejaVuSans-LICENSE.txt).
-static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 static REGISTER: Once = Once::new();
 
 /// Register the embedded font under every family name plotters may ask for.

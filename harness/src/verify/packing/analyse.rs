@@ -30,9 +30,9 @@
 //! the seed-to-seed coefficient of variation of YADE's strengths (with a
 //! single seed, within [`MEAN_TOLERANCE_FLOOR`]).
 
-use crate::cli_error::CliError;
-use crate::plot::{self, Series, Style};
-use crate::reference_cmd::{parse_f64, read_csv, reference_dir, CsvTable};
+use crate::error::CliError;
+use crate::reference::regenerate::{parse_f64, read_csv, reference_dir, CsvTable};
+use crate::report::plot::{self, Series, Style};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
@@ -311,7 +311,7 @@ fn plot_curves(
     let mut series = Vec::new();
     for (k, s) in seeds.iter().enumerate() {
         // One colour per seed, the plot's palette but for its pale yellow and black.
-        let colour = crate::plot::PALETTE[k % 6];
+        let colour = crate::report::plot::PALETTE[k % 6];
         for (code, style) in [("hygrobond", Style::Line), ("yade", Style::Markers)] {
             let c =
                 read_curve(&dir.join(format!("packing_force_displacement_{code}_{}.csv", s.name)))?;

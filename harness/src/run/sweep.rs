@@ -27,9 +27,9 @@
 //! deterministic and the results are gathered in job order, so a parallel
 //! sweep gives the same numbers as a serial one, bit for bit (tested).
 
-use crate::cli_error::CliError;
-use crate::plot::{self, ChartOptions, Series, Style};
-use crate::uct_cmd::{merge_with_checkpoint, with_threads};
+use crate::error::CliError;
+use crate::report::plot::{self, ChartOptions, Series, Style};
+use crate::run::uct::{merge_with_checkpoint, with_threads};
 use hygrobond_dem::config::Config;
 use hygrobond_dem::uct::{self, Checkpoint, Silent, UctResult};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -690,7 +690,7 @@ pub struct SweepCli {
 
 /// `hygrobond sweep`: run, write the CSVs and the plot, print the points.
 pub fn run_cli(a: &SweepCli) -> Result<SweepResult, CliError> {
-    let config = crate::uct_cmd::load_config(a.config.as_deref(), &a.set, None)?;
+    let config = crate::run::uct::load_config(a.config.as_deref(), &a.set, None)?;
     let values = a.values.as_deref().map(parse_values).transpose()?;
     let parallelism = if a.serial {
         Parallelism::Serial

@@ -36,9 +36,9 @@
 //! bond, so for those cases the torques are not compared (the forces are:
 //! YADE's moments act on the kinematic sphere's torque only).
 
-use crate::cli_error::CliError;
-use crate::plot::{self, Series, Style};
-use crate::reference_cmd::{parse_f64, read_csv, reference_dir, CsvTable};
+use crate::error::CliError;
+use crate::reference::regenerate::{parse_f64, read_csv, reference_dir, CsvTable};
+use crate::report::plot::{self, Series, Style};
 use hygrobond_dem::bond::{Bond, BondLaw, BondState};
 use hygrobond_dem::contact::{ContactModel, NormalLaw, RollingLaw, TangentialLaw};
 use hygrobond_dem::material::Material;

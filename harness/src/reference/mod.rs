@@ -1,0 +1,3 @@
+//! The committed reference data of `reference-data/`.
+
+pub mod regenerate;

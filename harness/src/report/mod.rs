@@ -1,0 +1,3 @@
+//! Reports: plots.
+
+pub mod plot;

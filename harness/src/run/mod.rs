@@ -1,0 +1,5 @@
+//! Runs of the compression test: one (`uct`), sweeps and the calibration.
+
+pub mod calibrate;
+pub mod sweep;
+pub mod uct;

@@ -1,0 +1,3 @@
+//! `hygrobond compare bond`.
+
+pub mod analyse;

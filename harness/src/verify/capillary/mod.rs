@@ -1,0 +1,3 @@
+//! `hygrobond compare capillary`.
+
+pub mod analyse;

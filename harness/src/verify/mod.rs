@@ -1,0 +1,5 @@
+//! `hygrobond compare`: the verification against the YADE references.
+
+pub mod bond;
+pub mod capillary;
+pub mod packing;

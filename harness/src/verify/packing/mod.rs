@@ -1,0 +1,3 @@
+//! `hygrobond compare packing`.
+
+pub mod analyse;
