@@ -1,6 +1,7 @@
 //! The `hygrobond` command's library: each subcommand's work as functions
 //! that tests can call.
 
+pub mod cli;
 pub mod error;
 pub mod export;
 pub mod fit_cubic;

@@ -37,6 +37,8 @@
 //! most a factor 100 before a bracket exists. Targets that no parameter in
 //! range reaches are errors that name the input.
 
+use crate::cli::CalibrateCli;
+pub use crate::cli::Conditions;
 use crate::error::{alias, finite, from_kernel, CliError};
 use crate::run::uct::{merge_with_checkpoint, with_threads};
 use hygrobond_dem::config::Config;
@@ -63,27 +65,6 @@ const MAX_ROUNDS: usize = 4;
 /// Test 1 is simulated again after the `t63` search unless the new `t63`
 /// changes the bond radii at `t1` by at most this fraction of `rel_tol`.
 const CHECK_SKIP: f64 = 0.01;
-
-/// The laboratory conditions of both tests.
-#[derive(Debug, Clone, Copy, PartialEq, Default, clap::Args)]
-pub struct Conditions {
-    /// Liquid saturation S of both samples (-); default: moisture.saturation
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        conflicts_with = "relative_humidity_pct"
-    )]
-    pub saturation: Option<f64>,
-    /// Relative humidity RH (%): S from the urea sorption isotherm (Table 4) and (16)
-    #[arg(long, allow_negative_numbers = true)]
-    pub relative_humidity_pct: Option<f64>,
-    /// Temperature (°C): solubility L of Table 3 in (14), liquid density for (16)
-    #[arg(long, allow_negative_numbers = true)]
-    pub temperature_c: Option<f64>,
-    /// Pre-compression pressure of both samples (Pa); default: test.precompression_pa
-    #[arg(long, allow_negative_numbers = true)]
-    pub precompression_pa: Option<f64>,
-}
 
 /// Inputs of a calibration.
 #[derive(Debug, Clone)]
@@ -727,52 +708,6 @@ pub fn material_toml(c: &Calibration) -> String {
     s.push_str("# --set bond.storage_time_h=T2 repeats test 2.\n\n");
     s.push_str(&c.config.to_toml());
     s
-}
-
-/// The arguments of `hygrobond calibrate`.
-#[derive(Debug, Clone, clap::Args)]
-pub struct CalibrateCli {
-    /// Strength of test 1 (long storage, complete crystallisation) (Pa)
-    #[arg(long, allow_negative_numbers = true)]
-    pub sigma1_pa: f64,
-    /// Storage time of test 1 (h)
-    #[arg(long, allow_negative_numbers = true)]
-    pub t1_h: f64,
-    /// Strength of test 2 (storage of a few hours) (Pa)
-    #[arg(long, allow_negative_numbers = true)]
-    pub sigma2_pa: f64,
-    /// Storage time of test 2 (h)
-    #[arg(long, allow_negative_numbers = true)]
-    pub t2_h: f64,
-    /// tau_max / sigma_max
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
-    pub shear_to_normal_ratio: f64,
-    #[command(flatten)]
-    pub conditions: Conditions,
-    /// TOML configuration of the material and the test; default: the embedded defaults
-    #[arg(long)]
-    pub config: Option<std::path::PathBuf>,
-    /// Override one key (repeatable)
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    /// Random seed of the fill (test.seed)
-    #[arg(long)]
-    pub seed: Option<u64>,
-    /// Relative tolerance on both simulated strengths
-    #[arg(long, allow_negative_numbers = true, default_value_t = DEFAULT_REL_TOL)]
-    pub rel_tol: f64,
-    /// Limit of simulations per search
-    #[arg(long, default_value_t = DEFAULT_MAX_ITERATIONS)]
-    pub max_iterations: usize,
-    /// Material file to write (default out/calibrated.toml)
-    #[arg(long)]
-    pub out: Option<std::path::PathBuf>,
-    /// No iteration lines on stderr
-    #[arg(long)]
-    pub quiet: bool,
-    /// Print one JSON object
-    #[arg(long)]
-    pub json: bool,
 }
 
 /// Default material file of `hygrobond calibrate`.

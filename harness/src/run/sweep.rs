@@ -27,6 +27,7 @@
 //! deterministic and the results are gathered in job order, so a parallel
 //! sweep gives the same numbers as a serial one, bit for bit (tested).
 
+use crate::cli::SweepCli;
 use crate::error::CliError;
 use crate::report::plot::{self, ChartOptions, Series, Style};
 use crate::run::uct::{merge_with_checkpoint, with_threads};
@@ -651,41 +652,6 @@ pub fn write_outputs(r: &SweepResult, dir: &Path) -> Result<SweepFiles, CliError
         plot_png,
         plot_linear_png,
     })
-}
-
-/// The arguments of `hygrobond sweep`.
-#[derive(Debug, Clone, clap::Args)]
-pub struct SweepCli {
-    /// What is varied: pre-compression pressure (Figure 6), saturation (Figure 7) or storage time (Figure 8)
-    #[arg(value_enum)]
-    pub kind: SweepKind,
-    /// TOML configuration; without it the paper's case on the embedded defaults
-    #[arg(long)]
-    pub config: Option<PathBuf>,
-    /// Override one key, e.g. --set moisture.saturation=0.2 (repeatable)
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    /// Comma-separated values in the unit of the key (Pa, -, h); default: the sweep's range
-    #[arg(long, allow_negative_numbers = true)]
-    pub values: Option<String>,
-    /// Seeds per value (test.seed, test.seed + 1, ...)
-    #[arg(long, default_value_t = DEFAULT_SEEDS)]
-    pub seeds: usize,
-    /// Output directory (default out/sweep_KIND)
-    #[arg(long)]
-    pub out: Option<PathBuf>,
-    /// Threads for the independent runs (default: all cores)
-    #[arg(long, conflicts_with = "serial")]
-    pub threads: Option<usize>,
-    /// Run one simulation after another
-    #[arg(long)]
-    pub serial: bool,
-    /// No progress bar
-    #[arg(long)]
-    pub quiet: bool,
-    /// Print one JSON object
-    #[arg(long)]
-    pub json: bool,
 }
 
 /// `hygrobond sweep`: run, write the CSVs and the plot, print the points.

@@ -1,0 +1,312 @@
+//! The command line: every clap struct of `hygrobond` (parsed in `main.rs`,
+//! whose `run` dispatches them to the library).
+
+use crate::run::calibrate::{DEFAULT_MAX_ITERATIONS, DEFAULT_REL_TOL};
+use crate::run::sweep::{SweepKind, DEFAULT_SEEDS};
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// `hygrobond`.
+#[derive(Parser)]
+#[command(
+    name = "hygrobond",
+    version,
+    about = "Hygroscopic solid-bridge DEM toolkit (Haber & Kartnig 2020)"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// `--method` of `hygrobond bond`.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Method {
+    /// The paper's cubic (9)-(12), closed-form root
+    Cubic,
+    /// The exact toroidal isobar, bracketed root
+    Exact,
+}
+
+/// The subcommands.
+#[derive(Subcommand)]
+pub enum Command {
+    /// Liquid bridge of a bulk state: mean filling angle (2), pressure F_pK (8); with a gap, the exact and cubic bridges
+    Bridge {
+        /// Liquid saturation S (-), fraction of the pore volume
+        #[arg(long, allow_negative_numbers = true)]
+        saturation: f64,
+        /// Bulk porosity eps (-)
+        #[arg(long, allow_negative_numbers = true)]
+        porosity: f64,
+        /// Surface gap over particle diameter a/dp (-), negative for overlap
+        #[arg(long, allow_negative_numbers = true)]
+        gap_ratio: Option<f64>,
+        /// Contact angle delta (degrees); the cubic needs 0
+        #[arg(long, allow_negative_numbers = true, default_value_t = 0.0)]
+        contact_angle_deg: f64,
+        /// Compute outside the model's validity range, flagged as extrapolated
+        #[arg(long)]
+        permissive: bool,
+        /// Print one JSON object
+        #[arg(long)]
+        json: bool,
+    },
+    /// Bond radius of a pair at its gap after a storage time, (2)-(14)
+    Bond {
+        /// Liquid saturation S (-)
+        #[arg(long, allow_negative_numbers = true)]
+        saturation: f64,
+        /// Bulk porosity eps (-)
+        #[arg(long, allow_negative_numbers = true)]
+        porosity: f64,
+        /// Surface gap over particle diameter a/dp (-), negative for overlap
+        #[arg(long, allow_negative_numbers = true)]
+        gap_ratio: f64,
+        /// Storage time t_storage (h)
+        #[arg(long, allow_negative_numbers = true)]
+        storage_time_h: f64,
+        /// Crystallisation time t63 (h), at which 63 % of the bond has grown
+        #[arg(long, allow_negative_numbers = true)]
+        t63_h: f64,
+        /// Solubility L of the solid in the liquid (g/g), equation (14); default 1, equation (13)
+        #[arg(long, allow_negative_numbers = true, conflicts_with = "temperature_c")]
+        solubility: Option<f64>,
+        /// Temperature (°C) for the solubility of urea, Table 3 (0-100 °C)
+        #[arg(long, allow_negative_numbers = true)]
+        temperature_c: Option<f64>,
+        /// Contact angle delta (degrees)
+        #[arg(long, allow_negative_numbers = true, default_value_t = 0.0)]
+        contact_angle_deg: f64,
+        /// How the local filling angle is found
+        #[arg(long, value_enum, default_value_t = Method::Cubic)]
+        method: Method,
+        /// Compute outside the model's validity range, flagged as extrapolated
+        #[arg(long)]
+        permissive: bool,
+        /// Print one JSON object
+        #[arg(long)]
+        json: bool,
+    },
+    /// Moisture content X of urea from relative humidity (Table 4, 25 °C) and saturation S (16)
+    Moisture {
+        /// Relative humidity RH (%), 12-97
+        #[arg(long, allow_negative_numbers = true)]
+        relative_humidity_pct: f64,
+        /// Bulk porosity eps (-)
+        #[arg(long, allow_negative_numbers = true)]
+        porosity: f64,
+        /// Particle density rho_particle (kg/m^3)
+        #[arg(long, allow_negative_numbers = true)]
+        particle_density: f64,
+        /// Liquid density rho_liquid (kg/m^3); default: water at 25 °C (IAPWS), 997.0
+        #[arg(long, allow_negative_numbers = true)]
+        liquid_density: Option<f64>,
+        /// Report saturations above 1 instead of rejecting them
+        #[arg(long)]
+        permissive: bool,
+        /// Print one JSON object
+        #[arg(long)]
+        json: bool,
+    },
+    /// The paper's uniaxial compression test (fill, settle, pre-compress, bond, crush)
+    Uct {
+        /// TOML configuration; without it the paper's case on the embedded defaults
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// Override one key, e.g. --set moisture.saturation=0.2 (repeatable)
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Random seed of the fill (test.seed)
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Output directory (default out/uct-seed-N)
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Start from a checkpoint written after pre-compression (its packing, this run's moisture and bond keys)
+        #[arg(long)]
+        from_checkpoint: Option<PathBuf>,
+        /// Also write the pre-compressed packing and bonds for the YADE script into DIR
+        #[arg(long, value_name = "DIR")]
+        export_yade: Option<PathBuf>,
+        /// Print the default configuration (every key with its default) and exit
+        #[arg(long)]
+        print_config: bool,
+        /// No progress bars
+        #[arg(long)]
+        quiet: bool,
+        /// Print one JSON object
+        #[arg(long)]
+        json: bool,
+    },
+    /// Refit C(F_pK) of the cubic (12) against the exact toroid and print the error table
+    FitCubic {
+        /// Write the coefficients to this Rust file (kernel/src/cubic_fit.rs)
+        #[arg(long)]
+        write: Option<PathBuf>,
+        /// Print one JSON object
+        #[arg(long)]
+        json: bool,
+    },
+    /// Sensitivity sweep of the compression test (paper, Figures 6-8): strength against one parameter
+    Sweep(SweepCli),
+    /// Calibrate sigma_max, tau_max and t63 from two compression tests (paper, section 4)
+    Calibrate(CalibrateCli),
+    /// Compare with the YADE references: capillary bridges, two-sphere bond, packing strength
+    Compare {
+        #[command(subcommand)]
+        what: CompareWhat,
+    },
+    /// The committed reference data (reference-data/MANIFEST.toml)
+    Reference {
+        #[command(subcommand)]
+        what: ReferenceWhat,
+    },
+}
+
+/// `hygrobond compare ...`.
+#[derive(Subcommand)]
+pub enum CompareWhat {
+    /// Toroidal and cubic bridges against YADE's Laplace-Young solutions
+    Capillary {
+        /// Print one JSON object
+        #[arg(long)]
+        json: bool,
+        /// Directory of the PNG plots (default out/compare-capillary)
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Our two-sphere bond against YADE's cohesive-frictional law
+    Bond {
+        /// Print one JSON object
+        #[arg(long)]
+        json: bool,
+        /// Directory of the PNG plots (default out/compare-bond)
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Our packing strength against YADE's, per seed and on average
+    Packing {
+        /// Print one JSON object
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// `hygrobond reference ...`.
+#[derive(Subcommand)]
+pub enum ReferenceWhat {
+    /// Rerun every script of the manifest and compare with the committed CSVs
+    Regenerate {
+        /// Run each script's quick command (a subset of rows, a few minutes)
+        #[arg(long)]
+        quick: bool,
+        /// Print one JSON object
+        #[arg(long)]
+        json: bool,
+        /// Keep the regenerated files in DIR (default: a temporary directory, removed)
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+}
+
+/// The arguments of `hygrobond sweep`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SweepCli {
+    /// What is varied: pre-compression pressure (Figure 6), saturation (Figure 7) or storage time (Figure 8)
+    #[arg(value_enum)]
+    pub kind: SweepKind,
+    /// TOML configuration; without it the paper's case on the embedded defaults
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Override one key, e.g. --set moisture.saturation=0.2 (repeatable)
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Comma-separated values in the unit of the key (Pa, -, h); default: the sweep's range
+    #[arg(long, allow_negative_numbers = true)]
+    pub values: Option<String>,
+    /// Seeds per value (test.seed, test.seed + 1, ...)
+    #[arg(long, default_value_t = DEFAULT_SEEDS)]
+    pub seeds: usize,
+    /// Output directory (default out/sweep_KIND)
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Threads for the independent runs (default: all cores)
+    #[arg(long, conflicts_with = "serial")]
+    pub threads: Option<usize>,
+    /// Run one simulation after another
+    #[arg(long)]
+    pub serial: bool,
+    /// No progress bar
+    #[arg(long)]
+    pub quiet: bool,
+    /// Print one JSON object
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The laboratory conditions of both tests.
+#[derive(Debug, Clone, Copy, PartialEq, Default, clap::Args)]
+pub struct Conditions {
+    /// Liquid saturation S of both samples (-); default: moisture.saturation
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        conflicts_with = "relative_humidity_pct"
+    )]
+    pub saturation: Option<f64>,
+    /// Relative humidity RH (%): S from the urea sorption isotherm (Table 4) and (16)
+    #[arg(long, allow_negative_numbers = true)]
+    pub relative_humidity_pct: Option<f64>,
+    /// Temperature (°C): solubility L of Table 3 in (14), liquid density for (16)
+    #[arg(long, allow_negative_numbers = true)]
+    pub temperature_c: Option<f64>,
+    /// Pre-compression pressure of both samples (Pa); default: test.precompression_pa
+    #[arg(long, allow_negative_numbers = true)]
+    pub precompression_pa: Option<f64>,
+}
+
+/// The arguments of `hygrobond calibrate`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct CalibrateCli {
+    /// Strength of test 1 (long storage, complete crystallisation) (Pa)
+    #[arg(long, allow_negative_numbers = true)]
+    pub sigma1_pa: f64,
+    /// Storage time of test 1 (h)
+    #[arg(long, allow_negative_numbers = true)]
+    pub t1_h: f64,
+    /// Strength of test 2 (storage of a few hours) (Pa)
+    #[arg(long, allow_negative_numbers = true)]
+    pub sigma2_pa: f64,
+    /// Storage time of test 2 (h)
+    #[arg(long, allow_negative_numbers = true)]
+    pub t2_h: f64,
+    /// tau_max / sigma_max
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
+    pub shear_to_normal_ratio: f64,
+    #[command(flatten)]
+    pub conditions: Conditions,
+    /// TOML configuration of the material and the test; default: the embedded defaults
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Override one key (repeatable)
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Random seed of the fill (test.seed)
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Relative tolerance on both simulated strengths
+    #[arg(long, allow_negative_numbers = true, default_value_t = DEFAULT_REL_TOL)]
+    pub rel_tol: f64,
+    /// Limit of simulations per search
+    #[arg(long, default_value_t = DEFAULT_MAX_ITERATIONS)]
+    pub max_iterations: usize,
+    /// Material file to write (default out/calibrated.toml)
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// No iteration lines on stderr
+    #[arg(long)]
+    pub quiet: bool,
+    /// Print one JSON object
+    #[arg(long)]
+    pub json: bool,
+}
