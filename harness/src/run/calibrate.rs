@@ -40,7 +40,9 @@
 use crate::cli::CalibrateCli;
 pub use crate::cli::Conditions;
 use crate::error::{alias, finite, from_kernel, CliError};
-use crate::run::uct::{merge_with_checkpoint, with_threads};
+use crate::run::secant::Search;
+use crate::run::threads::with_threads;
+use crate::run::uct::merge_with_checkpoint;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::uct::{self, Checkpoint, Silent};
 use hygrobond_kernel::policy::SATURATION_VALIDITY;
@@ -189,121 +191,6 @@ pub fn t63_first_guess(sigma1: f64, sigma2: f64, t2_h: f64) -> f64 {
 fn area_law_slope(t_h: f64, t63_h: f64) -> f64 {
     let x = t_h / t63_h;
     -2.0 * x * (-x).exp() / progress(t_h, t63_h)
-}
-
-struct Probe {
-    u: f64,
-    g: f64,
-}
-
-/// What a search looks for and how it reports failures.
-struct Search<'a> {
-    target: f64,
-    lo: f64,
-    hi: f64,
-    tol: f64,
-    max_iter: usize,
-    /// Error text when the target lies beyond `lo` or `hi`.
-    beyond_lo: &'a dyn Fn(f64, f64) -> CliError,
-    beyond_hi: &'a dyn Fn(f64, f64) -> CliError,
-}
-
-impl Search<'_> {
-    fn g(&self, f: f64) -> f64 {
-        (f.max(1e-9 * self.target) / self.target).ln()
-    }
-
-    fn done(&self, f: f64) -> bool {
-        (f / self.target - 1.0).abs() <= self.tol
-    }
-
-    /// Find x with `eval(x)` within `tol` of the target, starting at `x0`
-    /// (already evaluated to `f0`) with the assumed slope
-    /// `d ln f / d ln x` for the first step. Returns `(x, f)`.
-    fn run(
-        &self,
-        x0: f64,
-        f0: f64,
-        slope0: f64,
-        eval: &mut dyn FnMut(f64) -> Result<f64, CliError>,
-    ) -> Result<(f64, f64), CliError> {
-        if self.done(f0) {
-            return Ok((x0, f0));
-        }
-        let (ulo, uhi) = (self.lo.ln(), self.hi.ln());
-        let max_step = 100f64.ln();
-        let mut probes = vec![Probe {
-            u: x0.ln(),
-            g: self.g(f0),
-        }];
-        let mut best = (x0, f0);
-        for _ in 0..self.max_iter {
-            let last = &probes[probes.len() - 1];
-            // Bracket: the closest probes on either side of the target.
-            let below = probes
-                .iter()
-                .filter(|p| p.g < 0.0)
-                .max_by(|a, b| a.g.total_cmp(&b.g));
-            let above = probes
-                .iter()
-                .filter(|p| p.g > 0.0)
-                .min_by(|a, b| a.g.total_cmp(&b.g));
-            let slope = if probes.len() >= 2 {
-                let prev = &probes[probes.len() - 2];
-                let s = (last.g - prev.g) / (last.u - prev.u);
-                // A secant with the wrong sign (or flat) is noise: keep the model's.
-                if s.is_finite() && s * slope0 > 0.0 {
-                    s
-                } else {
-                    slope0
-                }
-            } else {
-                slope0
-            };
-            let mut u = last.u - last.g / slope;
-            match (below, above) {
-                (Some(a), Some(b)) => {
-                    let (l, h) = (a.u.min(b.u), a.u.max(b.u));
-                    if !(u > l && u < h) {
-                        u = 0.5 * (l + h);
-                    }
-                }
-                _ => {
-                    u = u.clamp(last.u - max_step, last.u + max_step);
-                }
-            }
-            let u = u.clamp(ulo, uhi);
-            if probes.iter().any(|p| (p.u - u).abs() < 1e-12) {
-                // The step lands on a probe already made: the target is
-                // beyond the search range on that side.
-                let f = self.target * last.g.exp();
-                return Err(if (u - ulo).abs() < 1e-12 {
-                    (self.beyond_lo)(u.exp(), f)
-                } else if (u - uhi).abs() < 1e-12 {
-                    (self.beyond_hi)(u.exp(), f)
-                } else {
-                    CliError::new(format!(
-                        "the search stalled at {} (strength {f} Pa, target {} Pa)",
-                        u.exp(),
-                        self.target
-                    ))
-                });
-            }
-            let x = u.exp();
-            let f = eval(x)?;
-            if (f / self.target - 1.0).abs() < (best.1 / self.target - 1.0).abs() {
-                best = (x, f);
-            }
-            if self.done(f) {
-                return Ok((x, f));
-            }
-            probes.push(Probe { u, g: self.g(f) });
-        }
-        Err(CliError::new(format!(
-            "no parameter within --rel-tol {} after --max-iterations {} simulations; best: {} gives {} Pa for a target of {} Pa",
-            self.tol, self.max_iter, best.0, best.1, self.target
-        )))
-    }
 }
 
 fn check_inputs(o: &CalibrateOptions) -> Result<(), CliError> {

@@ -30,11 +30,12 @@
 use crate::cli::SweepCli;
 use crate::error::CliError;
 use crate::report::plot::{self, ChartOptions, Series, Style};
-use crate::run::uct::{merge_with_checkpoint, with_threads};
+pub use crate::run::threads::Parallelism;
+use crate::run::threads::{map_jobs, with_threads};
+use crate::run::uct::merge_with_checkpoint;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::uct::{self, Checkpoint, Silent, UctResult};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rayon::prelude::*;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -128,16 +129,6 @@ impl SweepKind {
 
 /// Default number of seeds per point.
 pub const DEFAULT_SEEDS: usize = 3;
-
-/// How the independent runs are spread over the cores.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Parallelism {
-    /// One run after another (each run still uses the engine's own threads,
-    /// `numerics.threads`).
-    Serial,
-    /// Runs in parallel on a rayon pool of this many threads (0: all cores).
-    Threads(usize),
-}
 
 /// Inputs of a sweep.
 #[derive(Debug, Clone)]
@@ -253,19 +244,6 @@ fn bar(total: u64, show: bool, what: &str) -> ProgressBar {
     b
 }
 
-/// Map `f` over `jobs` serially or in parallel; results in job order.
-fn map_jobs<T: Sync, R: Send>(
-    jobs: &[T],
-    serial: bool,
-    f: impl Fn(&T) -> Result<R, CliError> + Sync + Send,
-) -> Result<Vec<R>, CliError> {
-    if serial {
-        jobs.iter().map(f).collect()
-    } else {
-        jobs.par_iter().map(f).collect()
-    }
-}
-
 fn to_run(value: f64, seed: u64, r: &UctResult, bond_porosity: f64, wall: f64) -> SweepRun {
     SweepRun {
         value,
@@ -349,10 +327,7 @@ pub fn run(opts: &SweepOptions) -> Result<SweepResult, CliError> {
         config_of(v, seeds[0])?;
     }
     let serial = opts.parallelism == Parallelism::Serial;
-    let pool_threads = match opts.parallelism {
-        Parallelism::Serial => base.numerics.threads,
-        Parallelism::Threads(n) => n,
-    };
+    let pool_threads = opts.parallelism.pool_threads(base.numerics.threads);
     let (runs, packings) = with_threads(pool_threads, || -> Result<_, CliError> {
         if kind.changes_packing() {
             // One packing per (pressure, seed); the porosity of equation (2)

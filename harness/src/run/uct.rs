@@ -2,6 +2,7 @@
 //! curve, VTK moments, checkpoint, effective configuration, JSON summary).
 
 use crate::error::CliError;
+use crate::run::threads::with_threads;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::uct::{self, Checkpoint, Observer, UctResult};
 use hygrobond_dem::world::World;
@@ -204,20 +205,4 @@ pub fn run(opts: &UctOptions) -> Result<(UctResult, Config), CliError> {
     std::fs::write(out_dir.join("result.json"), summary)
         .map_err(|e| CliError::new(e.to_string()))?;
     Ok((result, effective))
-}
-
-/// Run `f` inside a rayon pool of `threads` threads (0: all cores). The
-/// time loop then runs on a worker of the pool, so that each parallel loop
-/// of a step is a cheap fork-join rather than a hand-off from an outside
-/// thread (which costs a wake-up per loop, 8 per step).
-pub fn with_threads<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-    if rayon::current_thread_index().is_some()
-        && (threads == 0 || threads == rayon::current_num_threads())
-    {
-        return f(); // already on a worker of a suitable pool
-    }
-    match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
-        Ok(pool) => pool.install(f),
-        Err(_) => f(),
-    }
 }
