@@ -37,7 +37,8 @@
 //! YADE's moments act on the kinematic sphere's torque only).
 
 use crate::error::CliError;
-use crate::reference::regenerate::{parse_f64, read_csv, reference_dir, CsvTable};
+use crate::reference::csv::{parse_f64, read_csv, CsvTable};
+use crate::reference::reference_dir;
 use crate::report::plot::{self, Series, Style};
 use hygrobond_dem::bond::{Bond, BondLaw, BondState};
 use hygrobond_dem::contact::{ContactModel, NormalLaw, RollingLaw, TangentialLaw};

@@ -32,7 +32,8 @@
 //! and over the unstable branch (equal filling angle only).
 
 use crate::error::CliError;
-use crate::reference::regenerate::{parse_f64, read_csv, reference_dir, CsvTable};
+use crate::reference::csv::{parse_f64, read_csv, CsvTable};
+use crate::reference::reference_dir;
 use crate::report::plot::{self, Series, Style};
 use hygrobond_kernel::{capillary, cubic, toroidal, Validity};
 use serde::Serialize;

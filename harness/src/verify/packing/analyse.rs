@@ -31,7 +31,8 @@
 //! single seed, within [`MEAN_TOLERANCE_FLOOR`]).
 
 use crate::error::CliError;
-use crate::reference::regenerate::{parse_f64, read_csv, reference_dir, CsvTable};
+use crate::reference::csv::{parse_f64, read_csv, CsvTable};
+use crate::reference::reference_dir;
 use crate::report::plot::{self, Series, Style};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
