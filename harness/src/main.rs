@@ -115,19 +115,20 @@ fn run(cli: Cli) -> Result<(), CliError> {
         }
         Command::Compare { what } => match what {
             CompareWhat::Capillary { json, out } => {
-                hygrobond::verify::capillary::analyse::run(
-                    &hygrobond::verify::capillary::analyse::CapillaryCompareOptions { json, out },
+                hygrobond::verify::capillary::run(
+                    &hygrobond::verify::capillary::CapillaryCompareOptions { json, out },
                 )?;
             }
             CompareWhat::Bond { json, out } => {
-                hygrobond::verify::bond::analyse::run(
-                    &hygrobond::verify::bond::analyse::BondCompareOptions { json, out },
-                )?;
+                hygrobond::verify::bond::run(&hygrobond::verify::bond::BondCompareOptions {
+                    json,
+                    out,
+                })?;
             }
             CompareWhat::Packing { json } => {
                 // Prints its own tables or JSON, as the other comparisons do.
-                hygrobond::verify::packing::analyse::run(
-                    &hygrobond::verify::packing::analyse::PackingCompareOptions { json },
+                hygrobond::verify::packing::run(
+                    &hygrobond::verify::packing::PackingCompareOptions { json },
                 )?;
             }
         },
