@@ -1,8 +1,12 @@
-//! Helpers shared by the cross-crate tests: reading the committed reference
-//! CSVs of `reference-data/`.
+//! Helpers shared by the cross-crate tests. The committed reference CSVs
+//! of `reference-data/` are read by the harness's one CSV reader
+//! (`hygrobond::reference::csv`); these wrappers only panic with the file
+//! and the column instead of returning errors.
 
-use std::collections::HashMap;
+use hygrobond::reference::csv::{read_csv, row_num};
 use std::path::PathBuf;
+
+pub use hygrobond::reference::csv::Row;
 
 /// Path of a file in the repository's `reference-data/`.
 pub fn reference_path(name: &str) -> PathBuf {
@@ -12,42 +16,17 @@ pub fn reference_path(name: &str) -> PathBuf {
         .join(name)
 }
 
-/// One CSV row as column name -> text.
-pub type Row = HashMap<String, String>;
-
 /// All rows of a reference CSV (lines starting with `#` are comments).
 pub fn read_rows(name: &str) -> Vec<Row> {
     let path = reference_path(name);
-    let mut reader = csv::ReaderBuilder::new()
-        .comment(Some(b'#'))
-        .from_path(&path)
-        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
-    let headers = reader.headers().expect("header row").clone();
-    reader
-        .records()
-        .map(|r| {
-            let r = r.expect("csv row");
-            headers
-                .iter()
-                .map(String::from)
-                .zip(r.iter().map(String::from))
-                .collect()
-        })
-        .collect()
+    read_csv(&path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+        .to_rows()
 }
 
 /// A numeric field; `None` if empty.
 pub fn num(row: &Row, key: &str) -> Option<f64> {
-    let text = row.get(key).unwrap_or_else(|| panic!("no column {key}"));
-    if text.trim().is_empty() {
-        None
-    } else {
-        Some(
-            text.trim()
-                .parse()
-                .unwrap_or_else(|_| panic!("column {key}: not a number: {text}")),
-        )
-    }
+    row_num(row, key).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// A numeric field that must be present.

@@ -24,33 +24,46 @@
 //! off by a factor of up to 28 (F_pK = 0.1, beta = 1 deg). Small filling
 //! angles are good only for bridges at contact at high pressure, where
 //! `eps ~ beta/2`.
+//!
+//! The model side and the comparison are the harness's own
+//! (`hygrobond::verify::capillary`, what `hygrobond compare capillary`
+//! prints): these tests load the references with its loader and assert on
+//! its model functions and its analysis.
 
-use hygrobond_kernel::{capillary, toroidal};
-use hygrobond_tests::{read_rows, req, Row};
+use hygrobond::verify::capillary::analyse::{analyse, CapillaryComparison};
+use hygrobond::verify::capillary::load::{load_reference, LyPoint, LyReference};
+use hygrobond::verify::capillary::model::{
+    ly_contact_line_force, model_at_angle, toroid_epsilon, Model,
+};
+use hygrobond_kernel::capillary;
+use hygrobond_tests::reference_path;
 
-fn grid() -> Vec<Row> {
-    let rows = read_rows("capillary_laplace_young.csv");
+fn reference() -> LyReference {
+    let dir = reference_path("capillary_laplace_young.csv");
+    load_reference(dir.parent().unwrap()).unwrap()
+}
+
+fn grid() -> Vec<LyPoint> {
+    let rows = reference().points;
     assert_eq!(rows.len(), 720, "12 pressures x 60 filling angles");
     rows
 }
 
-/// The toroid at the reference row's `(F_pK, beta)`: gap, radii, volume, force, eps.
+/// The toroid at the reference row's `(F_pK, beta)`: gap, force, eps.
 struct AtAngle {
     a: f64,
-    volume: f64,
     force: f64,
     eps: f64,
 }
 
 fn toroid_at_angle(f_pk: f64, beta_deg: f64) -> AtAngle {
+    let m = model_at_angle(Model::Toroidal, f_pk, beta_deg).unwrap();
     let beta = beta_deg.to_radians();
-    let a = toroidal::isobar_gap_ratio(f_pk, beta, 0.0).unwrap();
-    let b = toroidal::bridge_at(beta, a, 0.0).unwrap();
+    let radii = capillary::radii(beta, m.a_over_dp, 0.0).unwrap();
     AtAngle {
-        a,
-        volume: b.volume_over_dp3,
-        force: b.force_over_pi_gamma_dp,
-        eps: b.radii.r1 * (1.0 - beta.sin()) / b.radii.r2,
+        a: m.a_over_dp,
+        force: m.force_over_pi_gamma_dp.unwrap(),
+        eps: toroid_epsilon(radii, beta),
     }
 }
 
@@ -68,9 +81,9 @@ fn toroid_at_angle(f_pk: f64, beta_deg: f64) -> AtAngle {
 fn toroid_force_error_is_exactly_eps_squared_over_one_minus_eps_squared() {
     let mut worst = 0.0f64;
     for r in &grid() {
-        let (f, beta_deg) = (req(r, "f_pk"), req(r, "beta_deg"));
+        let (f, beta_deg) = (r.f_pk, r.beta_deg);
         let t = toroid_at_angle(f, beta_deg);
-        let ly = req(r, "force_over_pi_gamma_dp");
+        let ly = r.force_over_pi_gamma_dp;
         let rel = t.force * (1.0 - t.eps * t.eps) / ly - 1.0;
         worst = worst.max(rel.abs());
         assert!(
@@ -79,14 +92,21 @@ fn toroid_force_error_is_exactly_eps_squared_over_one_minus_eps_squared() {
             t.force * (1.0 - t.eps * t.eps)
         );
         // The closed form of the contact-line force itself.
-        let s = beta_deg.to_radians().sin();
-        let contact_line = s * s * (1.0 + 0.25 * f);
+        let contact_line = ly_contact_line_force(f, beta_deg.to_radians());
         assert!(
             (contact_line / ly - 1.0).abs() <= 1e-11,
             "F_pK {f}, beta {beta_deg}"
         );
     }
     eprintln!("max |F_gorge (1 - eps^2) / F_LY - 1| = {worst:.2e}");
+    // The comparison's own figure of the identity (through its percentages,
+    // which add ~1e-16): the same bound.
+    let c = analyse(&reference());
+    assert!(
+        c.toroidal_contact_line_identity_max_rel <= 1e-11,
+        "{:e}",
+        c.toroidal_contact_line_identity_max_rel
+    );
 }
 
 /// Convergence of the gap: at equal filling angle the toroid's gap is
@@ -103,20 +123,16 @@ fn toroid_gap_converges_to_laplace_young_as_eps_squared() {
     let mut n = 0;
     let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
     for r in &grid() {
-        let (f, beta_deg) = (req(r, "f_pk"), req(r, "beta_deg"));
+        let (f, beta_deg) = (r.f_pk, r.beta_deg);
         let t = toroid_at_angle(f, beta_deg);
-        let diff = req(r, "a_over_dp") - t.a;
+        let diff = r.a_over_dp - t.a;
         assert!(
             diff.abs() <= 0.054,
             "F_pK {f}, beta {beta_deg}: a_LY - a_tor = {diff}"
         );
         if t.eps <= 0.3 {
             n += 1;
-            assert_eq!(
-                req(r, "stable"),
-                1.0,
-                "eps <= 0.3 only on the stable branch"
-            );
+            assert!(r.stable, "eps <= 0.3 only on the stable branch");
             let k = diff / (t.eps * t.eps);
             lo = lo.min(k);
             hi = hi.max(k);
@@ -153,34 +169,27 @@ const DOCUMENTED: [(f64, f64, f64, f64, f64, f64); 12] = [
     (18.0, -13.00, -0.599, -2.51, -0.006410, -7.74),
 ];
 
-/// The signed value of largest magnitude.
-fn worst(values: impl Iterator<Item = f64>) -> f64 {
-    values.fold(0.0, |w: f64, x| if x.abs() > w.abs() { x } else { w })
+fn comparison() -> CapillaryComparison {
+    analyse(&reference())
 }
 
 /// Equal filling angle within the DEM's gaps: the gap and volume
 /// deviations are the documented ones, to half a unit of the printed digit.
 /// (The force deviation there is eps^2/(1 - eps^2) by the identity above.)
+/// They are the comparison's per-pressure maxima (signed, largest magnitude)
+/// over the stable rows with `a/dp >= -0.01`.
 #[test]
 fn equal_angle_gap_and_volume_deviations_are_the_documented_ones() {
-    let rows = grid();
+    let c = comparison();
     for &(f, _, _, _, gap_doc, vol_doc) in &DOCUMENTED {
-        let sel: Vec<(f64, f64)> = rows
+        let p = c
+            .pressures
             .iter()
-            .filter(|r| {
-                req(r, "f_pk") == f && req(r, "stable") == 1.0 && req(r, "a_over_dp") >= -0.01
-            })
-            .map(|r| {
-                let t = toroid_at_angle(f, req(r, "beta_deg"));
-                (
-                    t.a - req(r, "a_over_dp"),
-                    100.0 * (t.volume / req(r, "volume_over_dp3") - 1.0),
-                )
-            })
-            .collect();
-        assert!(sel.len() >= 14, "F_pK {f}: {} rows", sel.len());
-        let gap = worst(sel.iter().map(|x| x.0));
-        let vol = worst(sel.iter().map(|x| x.1));
+            .find(|p| p.model == Model::Toroidal && p.f_pk == f)
+            .unwrap_or_else(|| panic!("F_pK {f}: not in the comparison"));
+        assert!(p.rows >= 14, "F_pK {f}: {} rows", p.rows);
+        let gap = p.angle_gap_diff.unwrap();
+        let vol = p.angle_volume_pct.unwrap();
         assert!(
             (gap - gap_doc).abs() <= 5e-7,
             "F_pK {f}: worst gap difference {gap:.7}, documented {gap_doc}"
@@ -203,33 +212,25 @@ fn equal_angle_gap_and_volume_deviations_are_the_documented_ones() {
 /// smaller eps).
 #[test]
 fn rupture_distance_and_contact_deviations_are_the_documented_ones() {
-    let rows = read_rows("capillary_rupture_laplace_young.csv");
+    let rows = comparison().rupture;
     assert_eq!(rows.len(), DOCUMENTED.len());
     let mut prev: Option<(f64, f64)> = None;
     for (r, &(f_doc, rup_pct, dbeta, force_pct, _, _)) in rows.iter().zip(&DOCUMENTED) {
-        let f = req(r, "f_pk");
+        let f = r.f_pk;
         assert_eq!(f, f_doc);
-        let tor = toroidal::rupture(f, 0.0).unwrap();
-        let ly = req(r, "rupture_a_over_dp");
-        let pct = 100.0 * (tor.gap_ratio / ly - 1.0);
+        let pct = r.toroidal_pct.unwrap();
         assert!(
             (pct - rup_pct).abs() <= 0.005,
             "F_pK {f}: rupture distance toroid/LY - 1 = {pct:.4} %, documented {rup_pct} %"
         );
         // The toroid's rupture angle is below Laplace-Young's.
-        assert!(tor.filling_angle_rad.to_degrees() < req(r, "rupture_beta_deg"));
-        let beta_ly = req(r, "beta_at_contact_deg");
-        let beta_tor = toroidal::filling_angle(f, 0.0, 0.0).unwrap().unwrap();
-        let d = beta_tor.to_degrees() - beta_ly;
+        assert!(r.toroidal_beta_deg.unwrap() < r.ly_beta_deg);
+        let d = r.toroidal_contact_beta_deg.unwrap() - r.ly_contact_beta_deg;
         assert!(
             (d - dbeta).abs() <= 0.0005,
             "F_pK {f}: beta at contact toroid - LY = {d:.5} deg, documented {dbeta}"
         );
-        let radii = capillary::radii(beta_tor, 0.0, 0.0).unwrap();
-        let force_tor = toroidal::gorge_force_over_pi_gamma_dp(radii);
-        let s = beta_ly.to_radians().sin();
-        let force_ly = s * s * (1.0 + 0.25 * f);
-        let fp = 100.0 * (force_tor / force_ly - 1.0);
+        let fp = r.toroidal_contact_force_pct.unwrap();
         assert!(
             (fp - force_pct).abs() <= 0.005,
             "F_pK {f}: force at contact toroid/LY - 1 = {fp:.4} %, documented {force_pct} %"
@@ -252,12 +253,12 @@ fn rupture_distance_and_contact_deviations_are_the_documented_ones() {
 /// toroid must not be trusted there (the DEM never uses that branch).
 #[test]
 fn toroid_is_far_from_laplace_young_on_the_unstable_branch_at_small_angles() {
-    for r in grid().iter().filter(|r| req(r, "beta_deg") == 1.0) {
-        let f = req(r, "f_pk");
-        assert_eq!(req(r, "stable"), 0.0);
+    for r in grid().iter().filter(|r| r.beta_deg == 1.0) {
+        let f = r.f_pk;
+        assert!(!r.stable);
         let t = toroid_at_angle(f, 1.0);
-        let force_ratio = t.force / req(r, "force_over_pi_gamma_dp");
-        let gap_ratio = t.a / req(r, "a_over_dp");
+        let force_ratio = t.force / r.force_over_pi_gamma_dp;
+        let gap_ratio = t.a / r.a_over_dp;
         assert!(t.eps > 0.9, "F_pK {f}: eps {}", t.eps);
         assert!(
             (5.68..=28.22).contains(&force_ratio),

@@ -21,12 +21,13 @@
 //! velocity of step n - 1) or a stiffness off by 10 ppm fails it: the last
 //! two tests show that.
 
-use hygrobond::verify::bond::analyse::{self as compare_bond, OurLaw, YadeCase, RTOL};
+use hygrobond::verify::bond::analyse::{self as compare_bond, OurLaw, RTOL};
+use hygrobond::verify::bond::load::{self, YadeCase, YadeRow};
 use hygrobond_tests::reference_path;
 
 fn cases() -> Vec<YadeCase> {
     let dir = reference_path("cohesive_two_sphere.csv");
-    let cases = compare_bond::load_reference(dir.parent().unwrap()).unwrap();
+    let cases = load::load_reference(dir.parent().unwrap()).unwrap();
     assert_eq!(cases.len(), 12, "the 12 cases of cohesive_two_sphere.py");
     cases
 }
@@ -141,7 +142,7 @@ fn non_fragile_yade_bonds_turn_plastic_where_our_fragile_part_breaks() {
     for case in all.iter().filter(|c| !c.fragile) {
         let ours = compare_bond::replay(case, OurLaw::YadeCohesive).unwrap();
         let s = ours.break_step.expect("our fragile part breaks");
-        let plastic = |r: &compare_bond::YadeRow| {
+        let plastic = |r: &YadeRow| {
             let tension = r.unp != case.initial_unp;
             // The strength uses the trial Fn = kn (un - unp); YADE writes
             // Fn = 0 in a sliding step with Fn < 0 (it applies no normal force then).
