@@ -1,3 +1,6 @@
-//! Reports: plots.
+//! Reports: PNG plots and fixed-width text tables, shared by the
+//! comparisons and the sweeps.
 
 pub mod plot;
+pub mod sweep;
+pub mod table;

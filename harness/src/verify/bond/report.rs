@@ -4,11 +4,12 @@ use super::analyse::{passes, BondComparison, FORCE_FLOOR_OF_ADHESION, RTOL};
 use super::load::YadeCase;
 use crate::error::CliError;
 use crate::report::plot::{self, Series, Style};
+use crate::report::table::opt_step;
 use hygrobond_dem::Vec3;
 use std::path::{Path, PathBuf};
 
 fn step_text(s: Option<u64>) -> String {
-    s.map_or("none".into(), |s| s.to_string())
+    opt_step(s, "none")
 }
 
 /// The text tables.

@@ -5,14 +5,8 @@ use super::load::LyReference;
 use super::model::{model_at_angle, model_at_gap, Model};
 use crate::error::CliError;
 use crate::report::plot::{self, Series, Style};
+use crate::report::table::opt_f64 as opt;
 use std::path::{Path, PathBuf};
-
-fn opt(x: Option<f64>, width: usize, prec: usize) -> String {
-    match x {
-        Some(v) => format!("{v:>width$.prec$}"),
-        None => format!("{:>width$}", "-"),
-    }
-}
 
 /// The text tables.
 pub fn render(c: &CapillaryComparison) -> String {

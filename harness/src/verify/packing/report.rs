@@ -4,6 +4,7 @@ use super::analyse::{PackingComparison, CHAOS_SIGMAS, SAME_PEAK_RTOL, SAME_TRAJE
 use super::load::Seed;
 use crate::error::CliError;
 use crate::report::plot::{self, Series, Style};
+use crate::report::table::{opt_step, right_aligned_row};
 use std::path::{Path, PathBuf};
 
 /// The stress-displacement curves of every seed, both codes, into `plot_dir`.
@@ -73,11 +74,11 @@ pub fn render(c: &PackingComparison) -> String {
     ];
     let widths = [7, 7, 6, 10, 10, 11, 9, 9, 6, 6, 6, 6, 10, 9, 9, 4];
     for line in 0..2 {
-        for (k, (a, b)) in head.iter().enumerate() {
-            let t = if line == 0 { a } else { b };
-            s.push_str(&format!("{:>w$} ", t, w = widths[k]));
-        }
-        s.push('\n');
+        let cells: Vec<&str> = head
+            .iter()
+            .map(|(a, b)| if line == 0 { *a } else { *b })
+            .collect();
+        s.push_str(&right_aligned_row(&cells, &widths));
     }
     for r in &c.seeds {
         let cells = [
@@ -93,17 +94,12 @@ pub fn render(c: &PackingComparison) -> String {
             r.bonds_broken_yade.to_string(),
             r.unload_steps_hygrobond.to_string(),
             r.unload_steps_yade.to_string(),
-            r.same_trajectory_until_step
-                .map(|x| x.to_string())
-                .unwrap_or_else(|| "-".into()),
+            opt_step(r.same_trajectory_until_step, "-"),
             format!("{:.1e}", r.rms_force_difference_to_peak),
             format!("{:.1e}", r.tolerance),
             (if r.pass { "ok" } else { "FAIL" }).to_string(),
         ];
-        for (k, t) in cells.iter().enumerate() {
-            s.push_str(&format!("{:>w$} ", t, w = widths[k]));
-        }
-        s.push('\n');
+        s.push_str(&right_aligned_row(&cells, &widths));
     }
     s.push_str(&format!(
         "\nmean strength: ours {:.1} Pa, YADE {:.1} Pa; mean deviation {:+.2e} (sample standard deviation of the \
