@@ -40,6 +40,7 @@
 use crate::cli::CalibrateCli;
 pub use crate::cli::Conditions;
 use crate::error::{alias, finite, from_kernel, CliError};
+use crate::report::calibration::{material_toml, render, write_iterations};
 use crate::run::secant::Search;
 use crate::run::threads::with_threads;
 use crate::run::uct::merge_with_checkpoint;
@@ -571,32 +572,6 @@ fn calibrate_on(
     })
 }
 
-/// The calibrated material as a configuration file for `hygrobond uct
-/// --config`: every key, with the calibrated bond and moisture values and
-/// the storage time of test 1; a comment header records the calibration.
-pub fn material_toml(c: &Calibration) -> String {
-    let mut s = String::new();
-    s.push_str("# Calibrated by `hygrobond calibrate` (paper, section 4).\n");
-    s.push_str(&format!(
-        "# Test 1: sigma1 = {} Pa after t1 = {} h (simulated {:.1} Pa); test 2: sigma2 = {} Pa after t2 = {} h (simulated {:.1} Pa).\n",
-        c.sigma1_pa, c.t1_h, c.simulated_sigma1_pa, c.sigma2_pa, c.t2_h, c.simulated_sigma2_pa
-    ));
-    s.push_str(&format!(
-        "# Result: sigma_max = {:.6e} Pa, tau_max = {:.6e} Pa (ratio {}), t63 = {:.6} h; relative tolerance {}; {} simulations.\n",
-        c.sigma_max_pa, c.tau_max_pa, c.shear_to_normal_ratio, c.t63_h, c.rel_tol, c.simulations
-    ));
-    s.push_str(&format!(
-        "# Saturation {:.6} from {}; pre-compression {} Pa.\n",
-        c.saturation, c.saturation_source, c.precompression_pa
-    ));
-    s.push_str(
-        "# bond.storage_time_h is t1: `hygrobond uct --config` on this file repeats test 1;\n",
-    );
-    s.push_str("# --set bond.storage_time_h=T2 repeats test 2.\n\n");
-    s.push_str(&c.config.to_toml());
-    s
-}
-
 /// Default material file of `hygrobond calibrate`.
 pub const DEFAULT_OUT: &str = "out/calibrated.toml";
 
@@ -641,56 +616,14 @@ pub fn run_cli(a: &CalibrateCli) -> Result<Calibration, CliError> {
             .and_then(|s| s.to_str())
             .unwrap_or("calibrated")
     ));
-    {
-        let err = |e: String| CliError::new(format!("{}: {e}", iter_csv.display()));
-        let mut w = csv::Writer::from_path(&iter_csv).map_err(|e| err(e.to_string()))?;
-        for it in &cal.iterations {
-            w.serialize(it).map_err(|e| err(e.to_string()))?;
-        }
-        w.flush().map_err(|e| err(e.to_string()))?;
-    }
+    write_iterations(&iter_csv, &cal)?;
     if a.json {
         let mut v = serde_json::to_value(&cal).map_err(|e| CliError::new(e.to_string()))?;
         v["material_file"] = serde_json::json!(out);
         v["iterations_csv"] = serde_json::json!(iter_csv);
         println!("{v}");
     } else {
-        println!("sigma_max_pa                 {:.6e}", cal.sigma_max_pa);
-        println!("tau_max_pa                   {:.6e}", cal.tau_max_pa);
-        println!("t63_h                        {:.6}", cal.t63_h);
-        println!(
-            "simulated sigma1 / sigma2    {:.1} / {:.1} Pa (targets {} / {})",
-            cal.simulated_sigma1_pa, cal.simulated_sigma2_pa, cal.sigma1_pa, cal.sigma2_pa
-        );
-        println!(
-            "saturation                   {:.6} ({})",
-            cal.saturation, cal.saturation_source
-        );
-        println!("porosity                     {:.4}", cal.porosity);
-        println!("solubility L                 {}", cal.solubility);
-        println!(
-            "progress at t1 / t2          {:.4} / {:.4}",
-            cal.progress_at_t1, cal.progress_at_t2
-        );
-        println!(
-            "first guess sigma_max        {:.6e} Pa ({:+.2} % from the result)",
-            cal.first_guess.sigma_max_pa,
-            100.0 * cal.first_guess.sigma_max_rel_distance
-        );
-        println!(
-            "first guess t63              {:.4} h ({:+.2} % from the result)",
-            cal.first_guess.t63_h,
-            100.0 * cal.first_guess.t63_rel_distance
-        );
-        println!(
-            "simulations                  {} (+1 packing), {:.1} s",
-            cal.simulations, cal.wall_time_s
-        );
-        for n in &cal.notes {
-            println!("note: {n}");
-        }
-        println!("material file                {}", out.display());
-        println!("iterations                   {}", iter_csv.display());
+        print!("{}", render(&cal, &out, &iter_csv));
     }
     Ok(cal)
 }
