@@ -1,5 +1,17 @@
 //! The `hygrobond` command's library: each subcommand's work as functions
-//! that tests can call.
+//! that tests can call, arranged by purpose.
+//!
+//! * [`cli`]: every clap struct (`main.rs` parses, dispatches, maps exit codes);
+//!   [`error`]: the command line's error; [`kernel_cmds`]: `bridge`, `bond`,
+//!   `moisture`.
+//! * [`run`]: the compression test (`uct`), sweeps, calibration; the search
+//!   of the calibration (`secant`) and the thread pool of a run (`threads`).
+//! * [`verify`]: `compare capillary|bond|packing`, each as `load` (typed rows),
+//!   `analyse` (pure, typed results) and `report` (tables, plots).
+//! * [`reference`]: the one CSV reader, the manifest, the regeneration.
+//! * [`report`]: plots and fixed-width tables; the outputs of sweeps and of
+//!   the calibration.
+//! * [`fit_cubic`], [`export`]: `fit-cubic` and the YADE export of a packing.
 
 pub mod cli;
 pub mod error;

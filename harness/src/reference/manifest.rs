@@ -279,8 +279,6 @@ pub fn compare_tables(
     out
 }
 
-/// Options of `hygrobond reference regenerate`.
-
 #[cfg(test)]
 mod tests {
     use super::*;

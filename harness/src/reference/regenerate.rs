@@ -33,6 +33,7 @@ pub const YADE_PACKAGE: &str = "yade";
 /// Debian's `python3-numpy`, `python3-scipy`).
 pub const DEBIAN_PYTHON: &str = "/usr/bin/python3";
 
+/// Options of `hygrobond reference regenerate`.
 #[derive(Debug, Clone, Default)]
 pub struct RegenerateOptions {
     pub quick: bool,

@@ -1,6 +1,7 @@
 //! Runs of the compression test: one (`uct`), sweeps and the calibration.
 
 pub mod calibrate;
+pub mod calibration;
 pub mod secant;
 pub mod sweep;
 pub mod threads;
