@@ -11,9 +11,9 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion, Throughpu
 #[path = "common/packing.rs"]
 mod packing;
 
+use hygrobond_dem::bonding;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::law::ContactModel;
-use hygrobond_dem::bonding;
 use hygrobond_dem::Par;
 use packing::{bond_with_defaults, settle_block, tiled_world, urea, Block, Sim};
 use std::alloc::{GlobalAlloc, Layout, System};

@@ -37,14 +37,22 @@
 //! most a factor 100 before a bracket exists. Targets that no parameter in
 //! range reaches are errors that name the input.
 
-use crate::cli_error::{finite, from_kernel, CliError};
-use crate::uct_cmd::with_threads;
+use crate::cli::CalibrateCli;
+pub use crate::cli::Conditions;
+use crate::error::{finite, from_kernel, CliError};
+pub use crate::report::calibration::material_toml;
+use crate::report::calibration::{render, write_iterations};
+use crate::run::calibration::area_law_slope;
+pub use crate::run::calibration::{
+    progress, t63_first_guess, CalibrateOptions, Calibration, FirstGuesses, Iteration,
+};
+use crate::run::secant::Search;
+use crate::run::threads::with_threads;
 use hygrobond_dem::bonding::BondingPlan;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::experiment::uct::{self, Checkpoint, Silent};
 use hygrobond_kernel::policy::SATURATION_VALIDITY;
 use hygrobond_kernel::{bond, moisture, water};
-use serde::Serialize;
 use std::time::Instant;
 
 /// Default relative tolerance on the simulated strengths. Reason: the
@@ -64,267 +72,6 @@ const MAX_ROUNDS: usize = 4;
 /// Test 1 is simulated again after the `t63` search unless the new `t63`
 /// changes the bond radii at `t1` by at most this fraction of `rel_tol`.
 const CHECK_SKIP: f64 = 0.01;
-
-/// The laboratory conditions of both tests.
-#[derive(Debug, Clone, Copy, PartialEq, Default, clap::Args)]
-pub struct Conditions {
-    /// Liquid saturation S of both samples (-); default: moisture.saturation
-    #[arg(
-        long,
-        allow_negative_numbers = true,
-        conflicts_with = "relative_humidity_pct"
-    )]
-    pub saturation: Option<f64>,
-    /// Relative humidity RH (%): S from the urea sorption isotherm (Table 4) and (16)
-    #[arg(long, allow_negative_numbers = true)]
-    pub relative_humidity_pct: Option<f64>,
-    /// Temperature (°C): solubility L of Table 3 in (14), liquid density for (16)
-    #[arg(long, allow_negative_numbers = true)]
-    pub temperature_c: Option<f64>,
-    /// Pre-compression pressure of both samples (Pa); default: test.precompression_pa
-    #[arg(long, allow_negative_numbers = true)]
-    pub precompression_pa: Option<f64>,
-}
-
-/// Inputs of a calibration.
-#[derive(Debug, Clone)]
-pub struct CalibrateOptions {
-    /// Base configuration (material, geometry, numerics, seed).
-    pub config: Config,
-    pub sigma1_pa: f64,
-    pub t1_h: f64,
-    pub sigma2_pa: f64,
-    pub t2_h: f64,
-    /// `tau_max / sigma_max`.
-    pub shear_to_normal_ratio: f64,
-    pub conditions: Conditions,
-    pub rel_tol: f64,
-    pub max_iterations: usize,
-    /// Print each iteration on stderr as it is done.
-    pub verbose: bool,
-}
-
-impl CalibrateOptions {
-    /// Options with the defaults for tolerance, iterations and ratio.
-    pub fn new(config: Config, sigma1_pa: f64, t1_h: f64, sigma2_pa: f64, t2_h: f64) -> Self {
-        Self {
-            config,
-            sigma1_pa,
-            t1_h,
-            sigma2_pa,
-            t2_h,
-            shear_to_normal_ratio: 1.0,
-            conditions: Conditions::default(),
-            rel_tol: DEFAULT_REL_TOL,
-            max_iterations: DEFAULT_MAX_ITERATIONS,
-            verbose: false,
-        }
-    }
-}
-
-/// One simulated compression test of the inversion.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Iteration {
-    /// Simulation number (1-based).
-    pub simulation: usize,
-    /// "test 1: sigma_max", "test 2: t63" or "test 1: check".
-    pub stage: &'static str,
-    /// The parameter searched in this stage.
-    pub parameter: &'static str,
-    pub value: f64,
-    pub sigma_max_pa: f64,
-    pub tau_max_pa: f64,
-    pub t63_h: f64,
-    pub storage_time_h: f64,
-    pub simulated_strength_pa: f64,
-    pub target_pa: f64,
-    /// `simulated / target - 1`.
-    pub rel_error: f64,
-    pub wall_time_s: f64,
-}
-
-/// The closed-form first guesses and their distance from the result.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FirstGuesses {
-    /// `sigma_ref * sigma1 / sigma_c(sigma_ref)` after the reference run.
-    pub sigma_max_pa: f64,
-    pub sigma_max_reference_pa: f64,
-    pub sigma_max_rel_distance: f64,
-    /// `-t2 / ln(1 - sqrt(sigma2/sigma1))`.
-    pub t63_h: f64,
-    pub t63_rel_distance: f64,
-}
-
-/// Result of a calibration.
-#[derive(Debug, Clone, Serialize)]
-pub struct Calibration {
-    pub sigma_max_pa: f64,
-    pub tau_max_pa: f64,
-    pub t63_h: f64,
-    pub shear_to_normal_ratio: f64,
-    pub sigma1_pa: f64,
-    pub t1_h: f64,
-    pub sigma2_pa: f64,
-    pub t2_h: f64,
-    /// Simulated strengths at the result.
-    pub simulated_sigma1_pa: f64,
-    pub simulated_sigma2_pa: f64,
-    pub saturation: f64,
-    /// "given" or "sorption isotherm (Table 4) and (16)".
-    pub saturation_source: String,
-    pub moisture_content: Option<f64>,
-    pub temperature_c: Option<f64>,
-    /// L of (14); 1: equation (13).
-    pub solubility: f64,
-    pub porosity: f64,
-    pub precompression_pa: f64,
-    /// `1 - exp(-t/t63)` at t1 and t2 with the result.
-    pub progress_at_t1: f64,
-    pub progress_at_t2: f64,
-    /// Effective exponent n of `sigma_c ∝ (1 - exp(-t/t63))^n` between the two tests.
-    pub strength_exponent: f64,
-    pub first_guess: FirstGuesses,
-    pub rel_tol: f64,
-    pub iterations: Vec<Iteration>,
-    pub simulations: usize,
-    pub packing_wall_time_s: f64,
-    pub wall_time_s: f64,
-    pub notes: Vec<String>,
-    /// The calibrated configuration (storage time t1).
-    #[serde(skip)]
-    pub config: Config,
-}
-
-/// `1 - exp(-t/t63)`.
-pub fn progress(t_h: f64, t63_h: f64) -> f64 {
-    -(-t_h / t63_h).exp_m1()
-}
-
-/// Closed-form first guess of `t63` from the area law (see module docs).
-pub fn t63_first_guess(sigma1: f64, sigma2: f64, t2_h: f64) -> f64 {
-    -t2_h / (1.0 - (sigma2 / sigma1).sqrt()).ln()
-}
-
-/// The area law's `d ln sigma_c / d ln t63` at storage `t_h`.
-fn area_law_slope(t_h: f64, t63_h: f64) -> f64 {
-    let x = t_h / t63_h;
-    -2.0 * x * (-x).exp() / progress(t_h, t63_h)
-}
-
-struct Probe {
-    u: f64,
-    g: f64,
-}
-
-/// What a search looks for and how it reports failures.
-struct Search<'a> {
-    target: f64,
-    lo: f64,
-    hi: f64,
-    tol: f64,
-    max_iter: usize,
-    /// Error text when the target lies beyond `lo` or `hi`.
-    beyond_lo: &'a dyn Fn(f64, f64) -> CliError,
-    beyond_hi: &'a dyn Fn(f64, f64) -> CliError,
-}
-
-impl Search<'_> {
-    fn g(&self, f: f64) -> f64 {
-        (f.max(1e-9 * self.target) / self.target).ln()
-    }
-
-    fn done(&self, f: f64) -> bool {
-        (f / self.target - 1.0).abs() <= self.tol
-    }
-
-    /// Find x with `eval(x)` within `tol` of the target, starting at `x0`
-    /// (already evaluated to `f0`) with the assumed slope
-    /// `d ln f / d ln x` for the first step. Returns `(x, f)`.
-    fn run(
-        &self,
-        x0: f64,
-        f0: f64,
-        slope0: f64,
-        eval: &mut dyn FnMut(f64) -> Result<f64, CliError>,
-    ) -> Result<(f64, f64), CliError> {
-        if self.done(f0) {
-            return Ok((x0, f0));
-        }
-        let (ulo, uhi) = (self.lo.ln(), self.hi.ln());
-        let max_step = 100f64.ln();
-        let mut probes = vec![Probe {
-            u: x0.ln(),
-            g: self.g(f0),
-        }];
-        let mut best = (x0, f0);
-        for _ in 0..self.max_iter {
-            let last = &probes[probes.len() - 1];
-            // Bracket: the closest probes on either side of the target.
-            let below = probes
-                .iter()
-                .filter(|p| p.g < 0.0)
-                .max_by(|a, b| a.g.total_cmp(&b.g));
-            let above = probes
-                .iter()
-                .filter(|p| p.g > 0.0)
-                .min_by(|a, b| a.g.total_cmp(&b.g));
-            let slope = if probes.len() >= 2 {
-                let prev = &probes[probes.len() - 2];
-                let s = (last.g - prev.g) / (last.u - prev.u);
-                // A secant with the wrong sign (or flat) is noise: keep the model's.
-                if s.is_finite() && s * slope0 > 0.0 {
-                    s
-                } else {
-                    slope0
-                }
-            } else {
-                slope0
-            };
-            let mut u = last.u - last.g / slope;
-            match (below, above) {
-                (Some(a), Some(b)) => {
-                    let (l, h) = (a.u.min(b.u), a.u.max(b.u));
-                    if !(u > l && u < h) {
-                        u = 0.5 * (l + h);
-                    }
-                }
-                _ => {
-                    u = u.clamp(last.u - max_step, last.u + max_step);
-                }
-            }
-            let u = u.clamp(ulo, uhi);
-            if probes.iter().any(|p| (p.u - u).abs() < 1e-12) {
-                // The step lands on a probe already made: the target is
-                // beyond the search range on that side.
-                let f = self.target * last.g.exp();
-                return Err(if (u - ulo).abs() < 1e-12 {
-                    (self.beyond_lo)(u.exp(), f)
-                } else if (u - uhi).abs() < 1e-12 {
-                    (self.beyond_hi)(u.exp(), f)
-                } else {
-                    CliError::new(format!(
-                        "the search stalled at {} (strength {f} Pa, target {} Pa)",
-                        u.exp(),
-                        self.target
-                    ))
-                });
-            }
-            let x = u.exp();
-            let f = eval(x)?;
-            if (f / self.target - 1.0).abs() < (best.1 / self.target - 1.0).abs() {
-                best = (x, f);
-            }
-            if self.done(f) {
-                return Ok((x, f));
-            }
-            probes.push(Probe { u, g: self.g(f) });
-        }
-        Err(CliError::new(format!(
-            "no parameter within --rel-tol {} after --max-iterations {} simulations; best: {} gives {} Pa for a target of {} Pa",
-            self.tol, self.max_iter, best.0, best.1, self.target
-        )))
-    }
-}
 
 fn check_inputs(o: &CalibrateOptions) -> Result<(), CliError> {
     let pos = |flag: &str, v: f64| -> Result<f64, CliError> {
@@ -373,7 +120,7 @@ fn check_inputs(o: &CalibrateOptions) -> Result<(), CliError> {
         ));
     }
     if let Some(s) = c.saturation {
-        crate::cli_error::in_range(
+        crate::error::in_range(
             "--saturation",
             finite("--saturation", s)?,
             SATURATION_VALIDITY,
@@ -393,7 +140,7 @@ pub fn calibrate(o: &CalibrateOptions) -> Result<Calibration, CliError> {
     let started = Instant::now();
     check_inputs(o)?;
     let cond = &o.conditions;
-    let mut base = o.config.clone();
+    let mut base = o.config;
     if let Some(p) = cond.precompression_pa {
         base.packing.test.precompression_pa = p;
     }
@@ -501,7 +248,7 @@ fn calibrate_on(
                         storage: f64,
                         target: f64|
      -> Result<f64, CliError> {
-        let mut c = base.clone();
+        let mut c = base;
         c.run.bond.sigma_max_pa = sigma_max;
         c.run.bond.tau_max_pa = ratio * sigma_max;
         c.run.bond.t63_h = t63;
@@ -653,7 +400,7 @@ fn calibrate_on(
             100.0 * p1
         ));
     }
-    let mut config = base.clone();
+    let mut config = base;
     config.run.bond.sigma_max_pa = sigma_max;
     config.run.bond.tau_max_pa = ratio * sigma_max;
     config.run.bond.t63_h = t63;
@@ -697,85 +444,13 @@ fn calibrate_on(
     })
 }
 
-/// The calibrated material as a configuration file for `hygrobond uct
-/// --config`: every key, with the calibrated bond and moisture values and
-/// the storage time of test 1; a comment header records the calibration.
-pub fn material_toml(c: &Calibration) -> String {
-    let mut s = String::new();
-    s.push_str("# Calibrated by `hygrobond calibrate` (paper, section 4).\n");
-    s.push_str(&format!(
-        "# Test 1: sigma1 = {} Pa after t1 = {} h (simulated {:.1} Pa); test 2: sigma2 = {} Pa after t2 = {} h (simulated {:.1} Pa).\n",
-        c.sigma1_pa, c.t1_h, c.simulated_sigma1_pa, c.sigma2_pa, c.t2_h, c.simulated_sigma2_pa
-    ));
-    s.push_str(&format!(
-        "# Result: sigma_max = {:.6e} Pa, tau_max = {:.6e} Pa (ratio {}), t63 = {:.6} h; relative tolerance {}; {} simulations.\n",
-        c.sigma_max_pa, c.tau_max_pa, c.shear_to_normal_ratio, c.t63_h, c.rel_tol, c.simulations
-    ));
-    s.push_str(&format!(
-        "# Saturation {:.6} from {}; pre-compression {} Pa.\n",
-        c.saturation, c.saturation_source, c.precompression_pa
-    ));
-    s.push_str(
-        "# bond.storage_time_h is t1: `hygrobond uct --config` on this file repeats test 1;\n",
-    );
-    s.push_str("# --set bond.storage_time_h=T2 repeats test 2.\n\n");
-    s.push_str(&c.config.to_toml());
-    s
-}
-
-/// The arguments of `hygrobond calibrate`.
-#[derive(Debug, Clone, clap::Args)]
-pub struct CalibrateCli {
-    /// Strength of test 1 (long storage, complete crystallisation) (Pa)
-    #[arg(long, allow_negative_numbers = true)]
-    pub sigma1_pa: f64,
-    /// Storage time of test 1 (h)
-    #[arg(long, allow_negative_numbers = true)]
-    pub t1_h: f64,
-    /// Strength of test 2 (storage of a few hours) (Pa)
-    #[arg(long, allow_negative_numbers = true)]
-    pub sigma2_pa: f64,
-    /// Storage time of test 2 (h)
-    #[arg(long, allow_negative_numbers = true)]
-    pub t2_h: f64,
-    /// tau_max / sigma_max
-    #[arg(long, allow_negative_numbers = true, default_value_t = 1.0)]
-    pub shear_to_normal_ratio: f64,
-    #[command(flatten)]
-    pub conditions: Conditions,
-    /// TOML configuration of the material and the test; default: the embedded defaults
-    #[arg(long)]
-    pub config: Option<std::path::PathBuf>,
-    /// Override one key (repeatable)
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    /// Random seed of the fill (test.seed)
-    #[arg(long)]
-    pub seed: Option<u64>,
-    /// Relative tolerance on both simulated strengths
-    #[arg(long, allow_negative_numbers = true, default_value_t = DEFAULT_REL_TOL)]
-    pub rel_tol: f64,
-    /// Limit of simulations per search
-    #[arg(long, default_value_t = DEFAULT_MAX_ITERATIONS)]
-    pub max_iterations: usize,
-    /// Material file to write (default out/calibrated.toml)
-    #[arg(long)]
-    pub out: Option<std::path::PathBuf>,
-    /// No iteration lines on stderr
-    #[arg(long)]
-    pub quiet: bool,
-    /// Print one JSON object
-    #[arg(long)]
-    pub json: bool,
-}
-
 /// Default material file of `hygrobond calibrate`.
 pub const DEFAULT_OUT: &str = "out/calibrated.toml";
 
 /// `hygrobond calibrate`: calibrate, write the material file (and the
 /// iterations as CSV beside it), print the result.
 pub fn run_cli(a: &CalibrateCli) -> Result<Calibration, CliError> {
-    let config = crate::uct_cmd::load_config(a.config.as_deref(), &a.set, a.seed)?;
+    let config = crate::run::uct::load_config(a.config.as_deref(), &a.set, a.seed)?;
     let mut o = CalibrateOptions::new(config, a.sigma1_pa, a.t1_h, a.sigma2_pa, a.t2_h);
     o.shear_to_normal_ratio = a.shear_to_normal_ratio;
     o.conditions = a.conditions;
@@ -809,56 +484,14 @@ pub fn run_cli(a: &CalibrateCli) -> Result<Calibration, CliError> {
             .and_then(|s| s.to_str())
             .unwrap_or("calibrated")
     ));
-    {
-        let err = |e: String| CliError::new(format!("{}: {e}", iter_csv.display()));
-        let mut w = csv::Writer::from_path(&iter_csv).map_err(|e| err(e.to_string()))?;
-        for it in &cal.iterations {
-            w.serialize(it).map_err(|e| err(e.to_string()))?;
-        }
-        w.flush().map_err(|e| err(e.to_string()))?;
-    }
+    write_iterations(&iter_csv, &cal)?;
     if a.json {
         let mut v = serde_json::to_value(&cal).map_err(|e| CliError::new(e.to_string()))?;
         v["material_file"] = serde_json::json!(out);
         v["iterations_csv"] = serde_json::json!(iter_csv);
         println!("{v}");
     } else {
-        println!("sigma_max_pa                 {:.6e}", cal.sigma_max_pa);
-        println!("tau_max_pa                   {:.6e}", cal.tau_max_pa);
-        println!("t63_h                        {:.6}", cal.t63_h);
-        println!(
-            "simulated sigma1 / sigma2    {:.1} / {:.1} Pa (targets {} / {})",
-            cal.simulated_sigma1_pa, cal.simulated_sigma2_pa, cal.sigma1_pa, cal.sigma2_pa
-        );
-        println!(
-            "saturation                   {:.6} ({})",
-            cal.saturation, cal.saturation_source
-        );
-        println!("porosity                     {:.4}", cal.porosity);
-        println!("solubility L                 {}", cal.solubility);
-        println!(
-            "progress at t1 / t2          {:.4} / {:.4}",
-            cal.progress_at_t1, cal.progress_at_t2
-        );
-        println!(
-            "first guess sigma_max        {:.6e} Pa ({:+.2} % from the result)",
-            cal.first_guess.sigma_max_pa,
-            100.0 * cal.first_guess.sigma_max_rel_distance
-        );
-        println!(
-            "first guess t63              {:.4} h ({:+.2} % from the result)",
-            cal.first_guess.t63_h,
-            100.0 * cal.first_guess.t63_rel_distance
-        );
-        println!(
-            "simulations                  {} (+1 packing), {:.1} s",
-            cal.simulations, cal.wall_time_s
-        );
-        for n in &cal.notes {
-            println!("note: {n}");
-        }
-        println!("material file                {}", out.display());
-        println!("iterations                   {}", iter_csv.display());
+        print!("{}", render(&cal, &out, &iter_csv));
     }
     Ok(cal)
 }

@@ -1,0 +1,8 @@
+//! Runs of the compression test: one (`uct`), sweeps and the calibration.
+
+pub mod calibrate;
+pub mod calibration;
+pub mod secant;
+pub mod sweep;
+pub mod threads;
+pub mod uct;
