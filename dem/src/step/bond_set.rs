@@ -107,19 +107,21 @@ impl BondSet {
             &mut self.out,
             &mut sums,
         );
-        for (k, b) in bonds.iter().enumerate() {
-            match self.events[k] {
+        for e in &self.events {
+            match e {
                 BondEvent::BrokeTension => counts.broken_tensile += 1,
                 BondEvent::BrokeShear => counts.broken_shear += 1,
                 BondEvent::None => {}
             }
-            if law.replaces_contact()
-                && matches!(b.state, BondState::BrokenTension | BondState::BrokenShear)
+        }
+        if !law.replaces_contact() {
+            return;
+        }
+        // A YADE bond that ended gives its pair back to the contact law.
+        for (b, &pk) in bonds.iter().zip(&self.links) {
+            if matches!(b.state, BondState::BrokenTension | BondState::BrokenShear) && pk != NO_PAIR
             {
-                let pk = self.links[k];
-                if pk != NO_PAIR {
-                    pairs[pk as usize].suppressed = false;
-                }
+                pairs[pk as usize].suppressed = false;
             }
         }
     }
