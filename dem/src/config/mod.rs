@@ -56,7 +56,7 @@ impl RunConfig {
 }
 
 /// The whole configuration.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Config {
     pub packing: PackingConfig,
     pub run: RunConfig,

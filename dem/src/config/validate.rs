@@ -107,7 +107,7 @@ pub fn rows(c: &Config) -> Vec<Row> {
         row("bond.solubility", b.solubility, open(0.0, 100.0)),
         // Negative = not used (NaN is not negative: it is refused).
         Row {
-            applies: !(b.temperature_c < 0.0),
+            applies: b.temperature_c >= 0.0 || b.temperature_c.is_nan(),
             ..row("bond.temperature_c", b.temperature_c, closed(0.0, 100.0))
         },
         row("bond.sigma_max_pa", b.sigma_max_pa, open(0.0, inf)),
