@@ -32,12 +32,12 @@ fn calibration_round_trip_recovers_the_parameters() {
     // crystallisation (1 - exp(-19) = 1 - 6e-9); t2 = 3 h = 0.6 t63.
     let (sigma_max, t63, t1, t2) = (6.0e5, 5.0, 96.0, 3.0);
     let base = small();
-    let truth = with_bond(base, sigma_max, sigma_max, t63, t1);
+    let truth = with_bond(base.clone(), sigma_max, sigma_max, t63, t1);
     let cp = uct::prepare_packing(&truth, &mut Silent).unwrap();
     let sigma1 = uct::crush_from(&truth.run, cp.clone(), &mut Silent, Instant::now())
         .unwrap()
         .compressive_strength_pa;
-    let test2 = with_bond(base, sigma_max, sigma_max, t63, t2);
+    let test2 = with_bond(base.clone(), sigma_max, sigma_max, t63, t2);
     let sigma2 = uct::crush_from(&test2.run, cp, &mut Silent, Instant::now())
         .unwrap()
         .compressive_strength_pa;
@@ -103,17 +103,17 @@ fn calibration_rejects_targets_it_cannot_reach() {
     let base = small();
     let err = |o: CalibrateOptions| calibrate::calibrate(&o).unwrap_err().0;
     // The second test is the weaker one.
-    let e = err(CalibrateOptions::new(base, 1e5, 96.0, 1e5, 3.0));
+    let e = err(CalibrateOptions::new(base.clone(), 1e5, 96.0, 1e5, 3.0));
     assert!(
         e.contains("--sigma2-pa") && e.contains("--sigma1-pa"),
         "{e}"
     );
     // ... and the shorter one.
-    let e = err(CalibrateOptions::new(base, 1e5, 3.0, 5e4, 96.0));
+    let e = err(CalibrateOptions::new(base.clone(), 1e5, 3.0, 5e4, 96.0));
     assert!(e.contains("--t2-h"), "{e}");
     // 50 % RH lies on the flat start of the isotherm: X = 0.11 % gives
     // S = 0.0016 by (16), far below the pendular range 0.05-0.3.
-    let mut o = CalibrateOptions::new(base, 1e5, 96.0, 5e4, 3.0);
+    let mut o = CalibrateOptions::new(base.clone(), 1e5, 96.0, 5e4, 3.0);
     o.conditions = Conditions {
         relative_humidity_pct: Some(50.0),
         ..Conditions::default()
@@ -124,7 +124,7 @@ fn calibration_rejects_targets_it_cannot_reach() {
         "{e}"
     );
     // Outside the isotherm's table (12-97 %).
-    let mut o = CalibrateOptions::new(base, 1e5, 96.0, 5e4, 3.0);
+    let mut o = CalibrateOptions::new(base.clone(), 1e5, 96.0, 5e4, 3.0);
     o.conditions.relative_humidity_pct = Some(99.0);
     let e = err(o);
     assert!(e.contains("--relative-humidity-pct"), "{e}");

@@ -140,7 +140,7 @@ pub fn calibrate(o: &CalibrateOptions) -> Result<Calibration, CliError> {
     let started = Instant::now();
     check_inputs(o)?;
     let cond = &o.conditions;
-    let mut base = o.config;
+    let mut base = o.config.clone();
     if let Some(p) = cond.precompression_pa {
         base.packing.test.precompression_pa = p;
     }
@@ -248,7 +248,7 @@ fn calibrate_on(
                         storage: f64,
                         target: f64|
      -> Result<f64, CliError> {
-        let mut c = base;
+        let mut c = base.clone();
         c.run.bond.sigma_max_pa = sigma_max;
         c.run.bond.tau_max_pa = ratio * sigma_max;
         c.run.bond.t63_h = t63;
@@ -400,7 +400,7 @@ fn calibrate_on(
             100.0 * p1
         ));
     }
-    let mut config = base;
+    let mut config = base.clone();
     config.run.bond.sigma_max_pa = sigma_max;
     config.run.bond.tau_max_pa = ratio * sigma_max;
     config.run.bond.t63_h = t63;

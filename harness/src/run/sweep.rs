@@ -316,7 +316,7 @@ pub fn run(opts: &SweepOptions) -> Result<SweepResult, CliError> {
         .collect();
     // Every run's configuration, checked before anything runs.
     let config_of = |value: f64, seed: u64| -> Result<Config, CliError> {
-        let mut c = *base;
+        let mut c = base.clone();
         kind.apply(&mut c, value);
         c.packing.test.seed = seed;
         c.validate()
