@@ -35,6 +35,17 @@ Outputs (OUT defaults to the repository's reference-data/):
         bonds_frictional = real but cohesionBroken (broken in shear, still in contact),
         bonds_broken = bonds - intact, time_s = (k + 1) dt since the crush began,
         kinetic_energy_j = sum of 1/2 m v^2 + 1/2 I w^2 over the spheres.
+    OUT/packing_steps_yade_<name>.csv
+        crush_step,plate_displacement_m,plate_force_n
+        every crushing step from 0 while every bond is intact: up to the last multiple of
+        STEPS_CHECK_EVERY = 100 at which all are (at most STEPS_CAP steps), as the rows above.
+    OUT/packing_steps_bonds_yade_<name>.csv, OUT/packing_steps_spheres_yade_<name>.csv
+        crush_step,id1,id2,normal_force_n,shear_force_x_n,shear_force_y_n,shear_force_z_n
+        crush_step,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s
+        after crushing step STATE_STEP = 7000 (if every bond is intact then): every bond of bonds.csv
+        (normal force, tension positive, as ours; shear force on id2) and every sphere. Read by
+        `hygrobond compare packing` and tests/tests/yade_packing_steps.rs, which rerun our engine on
+        the export and compare step by step (docs/yade-packing-comparison.md).
     OUT/packing_strength_yade.csv
         name,seed,particles,bonds,gap_bonds,unload_steps,crush_steps,peak_force_n,
         compressive_strength_pa,displacement_at_peak_m,peak_crush_step,bonds_broken_at_end,
@@ -91,6 +102,18 @@ import manifest  # noqa: E402
 CYLINDER_SEGMENTS = 1024
 GAP_TOLERANCE_M = 1e-12  # |gap in bonds.csv - gap from YADE's geometry|: both are r1 + r2 - |x2 - x1|
 QUICK_CRUSH_STEPS = 20000
+# Step-by-step history (docs/yade-packing-comparison.md, "Step by step up to the first break"): every
+# crushing step from the first up to the last multiple of STEPS_CHECK_EVERY at which every bond is still
+# intact, at most STEPS_CAP steps. The first bonds break at crushing steps 7401-11000 in the committed
+# packings, so the cap (above them) is not reached there; it bounds the file size for another packing.
+STEPS_CAP = 12000
+STEPS_CHECK_EVERY = 100  # the history ends at the last multiple of this before the first break
+STEPS_COLUMNS = ["crush_step", "plate_displacement_m", "plate_force_n"]
+STEPS_BONDS_COLUMNS = ["id1", "id2", "normal_force_n", "shear_force_x_n", "shear_force_y_n", "shear_force_z_n"]
+STEPS_SPHERES_COLUMNS = ["id", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "wx_rad_s", "wy_rad_s", "wz_rad_s"]
+# The state of every bond and sphere after this crushing step (if every bond is still intact then): below
+# the first break of every committed packing (7401).
+STATE_STEP = 7000
 SUMMARY_NAME = "packing_strength_yade.csv"
 FD_COLUMNS = ["crush_step", "time_s", "plate_displacement_m", "plate_force_n", "stress_pa", "bonds_intact",
               "bonds_frictional", "bonds_broken", "kinetic_energy_j"]
@@ -415,6 +438,28 @@ def bond_state(bonds):
     return intact, frictional
 
 
+def bond_forces(bonds):
+    """Per bonded pair (id1 < id2, bonds.csv order): the normal force, tension positive (as ours: the
+    force on id1 along the normal from id1 to id2), and the shear force on id2 (N)."""
+    out = []
+    for (a, b) in bonds:
+        i = O.interactions[a, b]
+        fn = -float(i.phys.normalForce.dot(i.geom.normal))  # YADE: normalForce on id2, > 0 compresses
+        fs = [float(x) for x in i.phys.shearForce]  # on YADE's id2
+        if i.id2 != b:
+            fs = [-x for x in fs]
+        out.append((a, b, fn, fs[0], fs[1], fs[2]))
+    return out
+
+
+def sphere_state(n):
+    out = []
+    for k in range(n):
+        s = O.bodies[k].state
+        out.append(tuple([k] + [float(x) for x in list(s.pos) + list(s.vel) + list(s.angVel)]))
+    return out
+
+
 def kinetic_energy(n):
     e = 0.0
     for k in range(n):
@@ -501,6 +546,8 @@ def run_export(ex, opts):
         budget = min(budget, opts["max_steps"])
     area = math.pi * ex["cyl_radius"] ** 2
     rows = []
+    steps_rows, state = [], None  # the step-by-step history and the state at STATE_STEP
+    history_open, pending = True, []
     peak, peak_disp, peak_k = 0.0, 0.0, -1
     t_crush = time.time()
     next_report = t_crush + 60.0
@@ -511,6 +558,18 @@ def run_export(ex, opts):
         f = float(O.forces.f(plate)[2])
         if f > peak:
             peak, peak_disp, peak_k = f, disp, k
+        if history_open:
+            pending.append((k, disp, f))
+            if k % STEPS_CHECK_EVERY == 0:  # a bond check costs 30 steps' time: not every step
+                if bond_state(want)[0] < nb:
+                    history_open = False  # a bond broke since the last check: the history ends there
+                else:  # every bond intact now, so at every step up to now (a bond does not heal)
+                    steps_rows += pending
+                    pending = []
+                    if k == STATE_STEP:
+                        state = (bond_forces(want), sphere_state(n))
+                    if k + STEPS_CHECK_EVERY >= STEPS_CAP:
+                        history_open = False
         if k % rec == 0:
             intact, fric = bond_state(want)
             rows.append((k, (k + 1) * dt, disp, f, f / area, intact, fric, nb - intact, kinetic_energy(n)))
@@ -533,6 +592,7 @@ def run_export(ex, opts):
           "(step %d), bonds broken %d/%d (%d of the rest frictional)"
           % (ex["name"], crush_steps, crush_wall, crush_steps / crush_wall, wall, peak, peak / area, peak_disp,
              peak_k, nb - intact, nb, fric))
+    summary["steps"] = (steps_rows, state)
     return rows, summary
 
 
@@ -569,6 +629,51 @@ def merge_summary(path, summaries):
             f.write(",".join(r[c] for c in SUMMARY_COLUMNS) + "\n")  # already formatted (names are validated)
     os.replace(tmp, path)
     return [r["name"] for r in rows]
+
+
+def write_steps(out_dir, name, steps_rows, state):
+    """The step-by-step history and, if the history reaches STATE_STEP, the bond and sphere state there."""
+    paths = [os.path.join(out_dir, "packing_steps_yade_%s.csv" % name)]
+    write_table(paths[0], STEPS_COLUMNS, steps_rows)
+    print("wrote %s (%d steps, every bond intact)" % (paths[0], len(steps_rows)))
+    if state is None:
+        print("WARNING: [%s] a bond broke before crushing step %d: no state file" % (name, STATE_STEP))
+        return paths
+    for kind, cols, rows in (("bonds", STEPS_BONDS_COLUMNS, state[0]), ("spheres", STEPS_SPHERES_COLUMNS, state[1])):
+        paths.append(os.path.join(out_dir, "packing_steps_%s_yade_%s.csv" % (kind, name)))
+        write_table(paths[-1], ["crush_step"] + cols, [(STATE_STEP,) + tuple(r) for r in rows])
+        print("wrote %s (state after crushing step %d)" % (paths[-1], STATE_STEP))
+    return paths
+
+
+def write_table(path, columns, rows):
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(",".join(columns) + "\n")
+        for r in rows:
+            f.write(",".join(fmt(x) for x in r) + "\n")
+
+
+STEPS_DESC = ("Step by step up to the first break, for `cargo test --test yade_packing_steps` and `hygrobond "
+              "compare packing`, which run our engine on the same export and compare step by step "
+              "(docs/yade-packing-comparison.md, 'Step by step up to the first break'). ")
+# Rerun tolerance of the step files: those of the curves (FD_RTOL, FD_ATOL). Before any bond breaks the
+# round-off of another build stays about 1e-11 of the forces (the two codes differ by that much), far below.
+STEPS_RTOL, STEPS_ATOL = FD_RTOL, FD_ATOL
+
+
+def record_steps_manifest(export_rel, params, paths):
+    p = dict(params, steps_cap=STEPS_CAP, state_step=STATE_STEP)
+    descs = [
+        "Every crushing step from 0 up to the last multiple of %d at which every bond is intact (at most %d "
+        "steps): plate displacement, plate force (> 0 compresses)." % (STEPS_CHECK_EVERY, STEPS_CAP),
+        "Every bond (bonds.csv order) after crushing step %d: normal force, tension positive (on id1 along the "
+        "normal from id1 to id2), and the shear force on id2." % STATE_STEP,
+        "Every sphere after crushing step %d: position, velocity, angular velocity." % STATE_STEP,
+    ]
+    keys = [["crush_step"], ["id1", "id2"], ["id"]]
+    for path, desc, key in zip(paths, descs, keys):
+        manifest.record(path, SCRIPT_REL, "yade", _command([export_rel]), _command([export_rel], quick=True), key,
+                        STEPS_RTOL, STEPS_ATOL, p, DESC_COMMON + STEPS_DESC + desc, quick=True)
 
 
 def _command(export_dirs, quick=False):
@@ -610,7 +715,7 @@ DESC_COMMON = ("YADE 2023.02a bonded-packing unconfined compression on a hygrobo
 
 def record_manifest(results):
     prev = _previous_summary_exports()
-    for ex, rows, summary, fd_path in results:
+    for ex, rows, summary, fd_path, steps_paths in results:
         d = rel_to_repo(ex["dir"])
         if os.path.isabs(d):
             print("WARNING: export %s is outside the repository; the manifest command names an absolute path "
@@ -627,6 +732,7 @@ def record_manifest(results):
                         "(> 0 compresses the sample), stress = force/(pi R_cyl^2), intact/frictional/broken bond "
                         "counts, kinetic energy. The quick command writes the first %d crushing steps' rows, "
                         "identical to the first rows of the full run." % QUICK_CRUSH_STEPS, quick=True)
+        record_steps_manifest(d, params, steps_paths)
     summary_path = os.path.join(manifest.REFERENCE_DIR, SUMMARY_NAME)
     with open(summary_path, newline="", encoding="utf-8") as f:
         names = [r["name"] for r in csv.DictReader(f)]
@@ -664,7 +770,8 @@ def main(argv):
         fd_path = os.path.join(out_dir, "packing_force_displacement_yade_%s.csv" % ex["name"])
         write_fd(fd_path, rows)
         print("wrote %s (%d rows)" % (fd_path, len(rows)))
-        results.append((ex, rows, summary, fd_path))
+        steps_paths = write_steps(out_dir, ex["name"], *summary.pop("steps"))
+        results.append((ex, rows, summary, fd_path, steps_paths))
         summaries.append(summary)
         # the summary after each export, so that a long run keeps what it has done
         summary_path = os.path.join(out_dir, SUMMARY_NAME)
