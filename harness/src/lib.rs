@@ -9,6 +9,8 @@ pub mod compare_packing;
 pub mod export;
 pub mod fit_cubic;
 pub mod kernel_cmds;
+pub mod packing_replay;
+pub mod packing_steps;
 pub mod plot;
 pub mod reference_cmd;
 pub mod sweep;
