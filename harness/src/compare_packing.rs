@@ -425,11 +425,14 @@ fn render(c: &PackingComparison) -> String {
 /// Compare the committed packing references; returns the JSON summary.
 pub fn run(opts: &PackingCompareOptions) -> Result<serde_json::Value, CliError> {
     let c = analyse(&reference_dir()?, Path::new("out/compare-packing"))?;
-    let v = serde_json::to_value(&c).map_err(|e| CliError::new(e.to_string()))?;
+    let steps = crate::packing_steps::analyse(&reference_dir()?)?;
+    let mut v = serde_json::to_value(&c).map_err(|e| CliError::new(e.to_string()))?;
+    v["step_by_step"] = serde_json::to_value(&steps).map_err(|e| CliError::new(e.to_string()))?;
     if opts.json {
         println!("{v}");
     } else {
         print!("{}", render(&c));
+        print!("{}", crate::packing_steps::render(&steps));
         println!("\nplots:");
         for f in &c.plots {
             println!("  {}", f.display());
@@ -438,6 +441,11 @@ pub fn run(opts: &PackingCompareOptions) -> Result<serde_json::Value, CliError> 
     if !c.pass {
         return Err(CliError::new(
             "compare packing: the mean strength deviation from YADE exceeds its tolerance",
+        ));
+    }
+    if !steps.iter().all(|s| s.pass) {
+        return Err(CliError::new(
+            "compare packing: the step-by-step forces before the first break differ from YADE's beyond their tolerance",
         ));
     }
     Ok(v)

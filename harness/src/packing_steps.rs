@@ -34,6 +34,10 @@ pub const STEP_FORCE_RTOL: f64 = 2e-8;
 /// relative to the largest YADE value: as [`STEP_FORCE_RTOL`].
 pub const STEP_MOTION_RTOL: f64 = 2e-8;
 
+/// Our rerun from the export against our committed curve: the manifest's
+/// rerun tolerance of that file (measured: bit-identical).
+pub const SAME_AS_COMMITTED_RTOL: f64 = 1e-9;
+
 /// Tolerance on the sphere positions (m): 1e-4 of the smallest overlap
 /// change per step of a moving plate (`v dt = 4.5e-8 m`) is 4.5e-12 m;
 /// the measured difference is about 1e-16 m.
@@ -56,6 +60,11 @@ pub struct SeedSteps {
     pub max_pointwise_plate_force_difference: f64,
     /// Max `|x_ours - x_yade|` of the plate displacement (m).
     pub max_displacement_difference_m: f64,
+    /// Max `|F/F_committed - 1|` of this rerun against our committed curve
+    /// (`packing_force_displacement_hygrobond_<name>.csv`, every 200th
+    /// step, from the checkpoint that wrote the export) over the steps it
+    /// shares with the history: the rerun from the export is our run.
+    pub max_difference_to_committed_ours: f64,
     /// The crushing step of the state comparison, if YADE wrote one.
     pub state_step: Option<u64>,
     /// Max bond normal / shear force difference over the largest YADE one.
@@ -143,6 +152,7 @@ pub fn compare_seed(
         }
         dx = dx.max((ours.displacement_m[k] - yade_x[k]).abs());
     }
+    let committed = same_as_committed(reference, name, &ours.plate_force_n)?;
     let mut s = SeedSteps {
         name: name.to_string(),
         steps: n,
@@ -150,6 +160,7 @@ pub fn compare_seed(
         at_step: at,
         max_pointwise_plate_force_difference: point,
         max_displacement_difference_m: dx,
+        max_difference_to_committed_ours: committed,
         state_step: None,
         max_bond_normal_force_difference: f64::NAN,
         max_bond_shear_force_difference: f64::NAN,
@@ -165,8 +176,32 @@ pub fn compare_seed(
             && s.max_position_difference_m <= STEP_POSITION_ATOL_M
             && s.max_velocity_difference <= STEP_MOTION_RTOL
             && s.max_spin_difference <= STEP_MOTION_RTOL);
-    s.pass = max_d <= STEP_FORCE_RTOL && dx <= STEP_POSITION_ATOL_M && state_ok;
+    s.pass = max_d <= STEP_FORCE_RTOL
+        && dx <= STEP_POSITION_ATOL_M
+        && committed <= SAME_AS_COMMITTED_RTOL
+        && state_ok;
     Ok(s)
+}
+
+fn same_as_committed(reference: &Path, name: &str, force: &[f64]) -> Result<f64, CliError> {
+    let file = format!("packing_force_displacement_hygrobond_{name}.csv");
+    let t = read_csv(&reference.join(&file))?;
+    let mut d = 0.0f64;
+    let mut shared = 0;
+    for r in &t.rows {
+        let k = col(&t, r, "crush_step", &file)? as usize;
+        if k < force.len() {
+            let f = col(&t, r, "plate_force_n", &file)?;
+            shared += 1;
+            if force[k] != f {
+                d = d.max((force[k] / f - 1.0).abs());
+            }
+        }
+    }
+    if shared == 0 {
+        return Err(CliError::new(format!("{file}: no row within the history")));
+    }
+    Ok(d)
 }
 
 /// The bond and sphere state after YADE's state step, against ours crushed
@@ -281,12 +316,13 @@ pub fn render(seeds: &[SeedSteps]) -> String {
         "\nStep by step up to the first bond break (our engine rerun on the committed export):\n",
     );
     s.push_str(&format!(
-        "{:>7} {:>6} {:>11} {:>6} {:>11} {:>7} {:>11} {:>11} {:>10} {:>11} {:>11} {:>4}\n",
+        "{:>7} {:>6} {:>11} {:>6} {:>11} {:>10} {:>7} {:>11} {:>11} {:>10} {:>11} {:>11} {:>4}\n",
         "seed",
         "steps",
         "plate force",
         "at",
         "pointwise",
+        "vs ours",
         "state",
         "bond Fn",
         "bond Fs",
@@ -304,12 +340,13 @@ pub fn render(seeds: &[SeedSteps]) -> String {
     };
     for r in seeds {
         s.push_str(&format!(
-            "{:>7} {:>6} {:>11} {:>6} {:>11} {:>7} {:>11} {:>11} {:>10} {:>11} {:>11} {:>4}\n",
+            "{:>7} {:>6} {:>11} {:>6} {:>11} {:>10} {:>7} {:>11} {:>11} {:>10} {:>11} {:>11} {:>4}\n",
             r.name,
             r.steps,
             e(r.max_plate_force_difference),
             r.at_step,
             e(r.max_pointwise_plate_force_difference),
+            e(r.max_difference_to_committed_ours),
             r.state_step
                 .map(|k| k.to_string())
                 .unwrap_or_else(|| "-".into()),
@@ -323,8 +360,9 @@ pub fn render(seeds: &[SeedSteps]) -> String {
     }
     s.push_str(&format!(
         "plate force: max over the steps of |ours - YADE| / (largest YADE force so far); tolerance {STEP_FORCE_RTOL:e} \
-         (forces, velocities, spins), {STEP_POSITION_ATOL_M:e} m (positions); state: all bonds and spheres after that \
-         crushing step\n"
+         (forces, velocities, spins), {STEP_POSITION_ATOL_M:e} m (positions); pointwise: |ours/YADE - 1| where \
+         YADE's force is above 1 % of its last; vs ours: this rerun against our committed curve (tolerance \
+         {SAME_AS_COMMITTED_RTOL:e}); state: all bonds and spheres after that crushing step\n"
     ));
     s
 }
