@@ -48,7 +48,9 @@ pub struct ReplayRun {
     pub omega: Vec<Vec3>,
 }
 
-struct EndState(Option<(Vec<Bond>, Vec<Vec3>, Vec<Vec3>, Vec<Vec3>)>);
+/// Bonds, positions, velocities and spins after the last step.
+type State = (Vec<Bond>, Vec<Vec3>, Vec<Vec3>, Vec<Vec3>);
+struct EndState(Option<State>);
 impl Observer for EndState {
     fn snapshot(&mut self, moment: &str, w: &World) {
         if moment == "end" {

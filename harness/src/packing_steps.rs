@@ -21,27 +21,63 @@ use crate::reference_cmd::{parse_f64, read_csv, CsvTable};
 use serde::Serialize;
 use std::path::Path;
 
-/// Tolerance on every step's plate force and on the bond forces, relative
-/// to the largest YADE value so far (see [`SeedSteps`]). Measured: at most
-/// 2e-11 over the three committed seeds (docs). A thousand times that
-/// leaves room for the round-off of another compiler or libm (the same
-/// size as the summation-order difference, and it grows the same way),
-/// and is still 1e5 times below the 1e-3 that a 0.1 % error in a
-/// stiffness gives.
-pub const STEP_FORCE_RTOL: f64 = 2e-8;
+// Measured on the three committed seeds (docs/yade-packing-comparison.md,
+// "Step by step up to the first break"). The smallest formula error tried,
+// the wall contacts' ratcheting correction left out of our shear law (an
+// effect of u_n/2r, about 1e-4, on one term), gives 7.3e-4 on the plate
+// force, 6.6e-3 on the bond forces, 0.12 on the velocities and 1.7e-5 m
+// on the positions (seed 1); each tolerance is far below its figure.
 
-/// Tolerance on the sphere velocities and spins after the state step,
-/// relative to the largest YADE value: as [`STEP_FORCE_RTOL`].
-pub const STEP_MOTION_RTOL: f64 = 2e-8;
+/// Plate force over the first [`ELASTIC_STEPS`] crushing steps, once it
+/// has reached [`ELASTIC_FROM_FORCE_N`], relative to the largest YADE force
+/// so far. Measured at most 4.4e-11 (seed 3): the two codes differ only by
+/// the order in which they add forces. 20 times that leaves room for
+/// another build's round-off of the same kind.
+pub const ELASTIC_FORCE_RTOL: f64 = 1e-9;
+
+/// The first force of the plate's first contacts is resolved only to the
+/// round-off of the overlap, `ulp(z) = 1.4e-17 m` of an overlap
+/// `F/k_n`: 3e-10 relative after one step (0.013 N, measured 8.6e-10 at
+/// step 1 of seed 3), 4e-12 at 1 N (3.3 um). From 1 N on, the tighter
+/// [`ELASTIC_FORCE_RTOL`] applies.
+pub const ELASTIC_FROM_FORCE_N: f64 = 1.0;
+
+/// The first crushing steps, in which the round-off difference stays flat
+/// (1e-12..3e-11, measured).
+pub const ELASTIC_STEPS: usize = 5000;
+
+/// Plate force over every step of the history, up to the first break.
+/// Measured at most 1.1e-8 (seed 3, the last step before its first break):
+/// the difference grows tenfold in about 1000 steps as the sample nears its
+/// first break (contacts slide and open). 100 times that leaves room for
+/// another build, whose round-off grows the same way; still 700 times below
+/// the error above.
+pub const STEP_FORCE_RTOL: f64 = 1e-6;
+
+/// Every bond's normal and shear force after the state step, relative to
+/// the largest YADE one. Measured at most 1.7e-7 (seed 2, 400 steps before
+/// its first break); 60 times that, 600 times below the error above.
+pub const STATE_FORCE_RTOL: f64 = 1e-5;
+
+/// Every sphere's velocity and spin after the state step, relative to the
+/// largest YADE one. Measured at most 2.5e-6 (seed 2): the spheres are
+/// nearly in equilibrium, so their velocities come from small differences
+/// of forces; 40 times that, 1000 times below the error above.
+pub const STATE_MOTION_RTOL: f64 = 1e-4;
+
+/// Every sphere's position after the state step (m). Measured at most
+/// 5.0e-11 m (seed 2); 100 times that, 3000 times below the error above.
+pub const STATE_POSITION_ATOL_M: f64 = 5e-9;
+
+/// The plate displacement (m): both codes advance the plate by `v dt` per
+/// step in the same order, so it is bit-identical (measured 0).
+pub const DISPLACEMENT_ATOL_M: f64 = 1e-15;
 
 /// Our rerun from the export against our committed curve: the manifest's
-/// rerun tolerance of that file (measured: bit-identical).
+/// rerun tolerance of that file. Measured: bit-identical for seeds 1 and
+/// 2, 2.1e-14 for seed 3 (a different summation order after the rebuilt
+/// neighbour list).
 pub const SAME_AS_COMMITTED_RTOL: f64 = 1e-9;
-
-/// Tolerance on the sphere positions (m): 1e-4 of the smallest overlap
-/// change per step of a moving plate (`v dt = 4.5e-8 m`) is 4.5e-12 m;
-/// the measured difference is about 1e-16 m.
-pub const STEP_POSITION_ATOL_M: f64 = 1e-12;
 
 /// Step-by-step agreement of one seed.
 #[derive(Debug, Clone, Serialize)]
@@ -55,6 +91,8 @@ pub struct SeedSteps {
     /// round-off is large).
     pub max_plate_force_difference: f64,
     pub at_step: u64,
+    /// The same over the first [`ELASTIC_STEPS`] steps.
+    pub max_plate_force_difference_elastic: f64,
     /// Max pointwise `|F_ours/F_yade - 1|` over the steps with `|F_yade|`
     /// above 1 % of the final force (information).
     pub max_pointwise_plate_force_difference: f64,
@@ -135,6 +173,7 @@ pub fn compare_seed(
     let (mut max_d, mut at, mut running, mut point, mut dx) =
         (0.0f64, 0u64, 0.0f64, 0.0f64, 0.0f64);
     let f_end = yade_f[n - 1].abs();
+    let mut elastic = 0.0f64;
     for k in 0..n {
         let (a, b) = (ours.plate_force_n[k], yade_f[k]);
         running = running.max(b.abs());
@@ -143,6 +182,9 @@ pub fn compare_seed(
         } else {
             (a - b).abs() / running.max(f64::MIN_POSITIVE)
         };
+        if k < ELASTIC_STEPS && running >= ELASTIC_FROM_FORCE_N {
+            elastic = elastic.max(d);
+        }
         if d > max_d {
             max_d = d;
             at = k as u64;
@@ -158,6 +200,7 @@ pub fn compare_seed(
         steps: n,
         max_plate_force_difference: max_d,
         at_step: at,
+        max_plate_force_difference_elastic: elastic,
         max_pointwise_plate_force_difference: point,
         max_displacement_difference_m: dx,
         max_difference_to_committed_ours: committed,
@@ -171,13 +214,14 @@ pub fn compare_seed(
     };
     compare_state(reference, name, unload_steps, &export, &mut s)?;
     let state_ok = s.state_step.is_none()
-        || (s.max_bond_normal_force_difference <= STEP_FORCE_RTOL
-            && s.max_bond_shear_force_difference <= STEP_FORCE_RTOL
-            && s.max_position_difference_m <= STEP_POSITION_ATOL_M
-            && s.max_velocity_difference <= STEP_MOTION_RTOL
-            && s.max_spin_difference <= STEP_MOTION_RTOL);
+        || (s.max_bond_normal_force_difference <= STATE_FORCE_RTOL
+            && s.max_bond_shear_force_difference <= STATE_FORCE_RTOL
+            && s.max_position_difference_m <= STATE_POSITION_ATOL_M
+            && s.max_velocity_difference <= STATE_MOTION_RTOL
+            && s.max_spin_difference <= STATE_MOTION_RTOL);
     s.pass = max_d <= STEP_FORCE_RTOL
-        && dx <= STEP_POSITION_ATOL_M
+        && elastic <= ELASTIC_FORCE_RTOL
+        && dx <= DISPLACEMENT_ATOL_M
         && committed <= SAME_AS_COMMITTED_RTOL
         && state_ok;
     Ok(s)
@@ -316,9 +360,10 @@ pub fn render(seeds: &[SeedSteps]) -> String {
         "\nStep by step up to the first bond break (our engine rerun on the committed export):\n",
     );
     s.push_str(&format!(
-        "{:>7} {:>6} {:>11} {:>6} {:>11} {:>10} {:>7} {:>11} {:>11} {:>10} {:>11} {:>11} {:>4}\n",
+        "{:>7} {:>6} {:>11} {:>11} {:>6} {:>11} {:>10} {:>7} {:>11} {:>11} {:>10} {:>11} {:>11} {:>4}\n",
         "seed",
         "steps",
+        "F <5000",
         "plate force",
         "at",
         "pointwise",
@@ -340,9 +385,10 @@ pub fn render(seeds: &[SeedSteps]) -> String {
     };
     for r in seeds {
         s.push_str(&format!(
-            "{:>7} {:>6} {:>11} {:>6} {:>11} {:>10} {:>7} {:>11} {:>11} {:>10} {:>11} {:>11} {:>4}\n",
+            "{:>7} {:>6} {:>11} {:>11} {:>6} {:>11} {:>10} {:>7} {:>11} {:>11} {:>10} {:>11} {:>11} {:>4}\n",
             r.name,
             r.steps,
+            e(r.max_plate_force_difference_elastic),
             e(r.max_plate_force_difference),
             r.at_step,
             e(r.max_pointwise_plate_force_difference),
@@ -359,10 +405,12 @@ pub fn render(seeds: &[SeedSteps]) -> String {
         ));
     }
     s.push_str(&format!(
-        "plate force: max over the steps of |ours - YADE| / (largest YADE force so far); tolerance {STEP_FORCE_RTOL:e} \
-         (forces, velocities, spins), {STEP_POSITION_ATOL_M:e} m (positions); pointwise: |ours/YADE - 1| where \
-         YADE's force is above 1 % of its last; vs ours: this rerun against our committed curve (tolerance \
-         {SAME_AS_COMMITTED_RTOL:e}); state: all bonds and spheres after that crushing step\n"
+        "plate force: max over the steps of |ours - YADE| / (largest YADE force so far), tolerance {STEP_FORCE_RTOL:e}; \
+         F <5000: the same over the first {ELASTIC_STEPS} steps from {ELASTIC_FROM_FORCE_N} N on, tolerance {ELASTIC_FORCE_RTOL:e}; pointwise: |ours/YADE - 1| \
+         where YADE's force is above 1 % of its last; vs ours: this rerun against our committed curve (tolerance \
+         {SAME_AS_COMMITTED_RTOL:e}); state: every bond and sphere after that crushing step: forces (tolerance \
+         {STATE_FORCE_RTOL:e}), positions ({STATE_POSITION_ATOL_M:e} m), velocities and spins ({STATE_MOTION_RTOL:e}), \
+         relative to the largest YADE value\n"
     ));
     s
 }

@@ -15,7 +15,10 @@
 //! looser check: it cannot see a formula error (the crush is chaotic after
 //! the first breaks), these step-by-step forces can.
 
-use hygrobond::packing_steps::{analyse, STEP_FORCE_RTOL, STEP_MOTION_RTOL, STEP_POSITION_ATOL_M};
+use hygrobond::packing_steps::{
+    analyse, DISPLACEMENT_ATOL_M, ELASTIC_FORCE_RTOL, ELASTIC_STEPS, SAME_AS_COMMITTED_RTOL,
+    STATE_FORCE_RTOL, STATE_MOTION_RTOL, STATE_POSITION_ATOL_M, STEP_FORCE_RTOL,
+};
 use hygrobond::reference_cmd::reference_dir;
 
 #[test]
@@ -32,42 +35,56 @@ fn our_crush_follows_yade_step_by_step_up_to_the_first_break() {
         // Up to the first break in every committed seed: the first bonds
         // break after crushing step 7400 (the committed curves).
         assert!(s.steps >= 7000, "{}: only {} steps", s.name, s.steps);
-        assert!(
-            s.max_plate_force_difference <= STEP_FORCE_RTOL,
-            "{}: plate force differs by {:e} of the load at step {} (tolerance {STEP_FORCE_RTOL:e})",
-            s.name,
-            s.max_plate_force_difference,
-            s.at_step
-        );
-        assert!(
-            s.max_displacement_difference_m <= STEP_POSITION_ATOL_M,
-            "{}: plate displacement differs by {:e} m",
-            s.name,
-            s.max_displacement_difference_m
-        );
+        // Tolerances and their reasons: hygrobond::packing_steps.
+        for (what, d, tol) in [
+            (
+                "plate force, first steps",
+                s.max_plate_force_difference_elastic,
+                ELASTIC_FORCE_RTOL,
+            ),
+            ("plate force", s.max_plate_force_difference, STEP_FORCE_RTOL),
+            (
+                "plate displacement (m)",
+                s.max_displacement_difference_m,
+                DISPLACEMENT_ATOL_M,
+            ),
+            (
+                "our rerun against our committed curve",
+                s.max_difference_to_committed_ours,
+                SAME_AS_COMMITTED_RTOL,
+            ),
+        ] {
+            assert!(
+                d <= tol,
+                "{}: {what} differs by {d:e} (tolerance {tol:e}; largest at step {})",
+                s.name,
+                s.at_step
+            );
+        }
+        assert!(s.steps > ELASTIC_STEPS);
         assert_eq!(s.state_step, Some(7000), "{}: state step", s.name);
         for (what, d, tol) in [
             (
                 "bond normal force",
                 s.max_bond_normal_force_difference,
-                STEP_FORCE_RTOL,
+                STATE_FORCE_RTOL,
             ),
             (
                 "bond shear force",
                 s.max_bond_shear_force_difference,
-                STEP_FORCE_RTOL,
+                STATE_FORCE_RTOL,
             ),
             (
                 "sphere position (m)",
                 s.max_position_difference_m,
-                STEP_POSITION_ATOL_M,
+                STATE_POSITION_ATOL_M,
             ),
             (
                 "sphere velocity",
                 s.max_velocity_difference,
-                STEP_MOTION_RTOL,
+                STATE_MOTION_RTOL,
             ),
-            ("sphere spin", s.max_spin_difference, STEP_MOTION_RTOL),
+            ("sphere spin", s.max_spin_difference, STATE_MOTION_RTOL),
         ] {
             assert!(
                 d <= tol,
