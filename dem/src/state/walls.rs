@@ -174,7 +174,8 @@ impl WallContacts {
         &self.per_wall[w]
     }
 
-    pub(crate) fn of_mut(&mut self, w: usize) -> &mut [WallContact] {
+    /// Wall `w`'s contacts, to restore a state (e.g. from an export).
+    pub fn of_mut(&mut self, w: usize) -> &mut [WallContact] {
         &mut self.per_wall[w]
     }
 

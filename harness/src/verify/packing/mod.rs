@@ -32,7 +32,9 @@
 
 pub mod analyse;
 pub mod load;
+pub mod replay;
 pub mod report;
+pub mod steps;
 
 pub use analyse::{CHAOS_SIGMAS, MEAN_TOLERANCE_FLOOR, SAME_PEAK_RTOL, SAME_TRAJECTORY_RTOL};
 
@@ -51,11 +53,14 @@ pub fn run(opts: &PackingCompareOptions) -> Result<serde_json::Value, CliError> 
     let seeds = load::load_reference(&reference_dir()?)?;
     let mut c = analyse::analyse(&seeds)?;
     c.plots = report::plot_curves(&seeds, Path::new("out/compare-packing"))?;
-    let v = serde_json::to_value(&c).map_err(|e| CliError::new(e.to_string()))?;
+    let steps = steps::analyse(&reference_dir()?)?;
+    let mut v = serde_json::to_value(&c).map_err(|e| CliError::new(e.to_string()))?;
+    v["step_by_step"] = serde_json::to_value(&steps).map_err(|e| CliError::new(e.to_string()))?;
     if opts.json {
         println!("{v}");
     } else {
         print!("{}", report::render(&c));
+        print!("{}", steps::render(&steps));
         println!("\nplots:");
         for f in &c.plots {
             println!("  {}", f.display());
@@ -64,6 +69,11 @@ pub fn run(opts: &PackingCompareOptions) -> Result<serde_json::Value, CliError> 
     if !c.pass {
         return Err(CliError::new(
             "compare packing: the mean strength deviation from YADE exceeds its tolerance",
+        ));
+    }
+    if !steps.iter().all(|s| s.pass) {
+        return Err(CliError::new(
+            "compare packing: the step-by-step forces before the first break differ from YADE's beyond their tolerance",
         ));
     }
     Ok(v)
