@@ -1,0 +1,353 @@
+//! The safe Rust layer under the C ABI and the Python package: the kernel's
+//! user-facing operations with degrees for angles (as the `hygrobond` CLI),
+//! plain `#[repr(C)]` results and [`ApiError`]s. Every conversion is the
+//! CLI's (`to_radians`, `to_degrees`, `radius_factor / solubility`), so the
+//! numbers are the CLI's to the last bit.
+
+use crate::error::{check, ApiError};
+use hygrobond_kernel::sizing::{BondInputs, BondSizer, FillingAngleMethod};
+use hygrobond_kernel::{
+    bond, capillary, cubic, filling, moisture, stiffness, toroidal, water, ValidRange, Validity,
+};
+
+/// `method`: the paper's cubic (9)-(12).
+pub const HB_METHOD_CUBIC: u32 = 0;
+/// `method`: the exact toroidal isobar.
+pub const HB_METHOD_EXACT: u32 = 1;
+/// `validity`: inputs outside the paper's validity range are errors.
+pub const HB_VALIDITY_STRICT: u32 = 0;
+/// `validity`: inputs outside the paper's validity range are computed and flagged.
+pub const HB_VALIDITY_PERMISSIVE: u32 = 1;
+/// `solubility_source`: use `solubility` (g/g); 1 gives equation (13).
+pub const HB_SOLUBILITY_GIVEN: u32 = 0;
+/// `solubility_source`: urea's solubility at `temperature_c`, Table 3.
+pub const HB_SOLUBILITY_UREA_AT_TEMPERATURE: u32 = 1;
+
+/// Inputs of the bond model for one bulk state (Table 2), as `hygrobond bond`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HbBondInputs {
+    /// Bulk liquid saturation S (-).
+    pub saturation: f64,
+    /// Bulk porosity eps (-).
+    pub porosity: f64,
+    /// Contact angle delta (degrees), 0 <= delta < 90.
+    pub contact_angle_deg: f64,
+    /// Storage time t_storage (h).
+    pub storage_time_h: f64,
+    /// Crystallisation time t63 (h).
+    pub t63_h: f64,
+    /// Solubility L (g/g), used with `HB_SOLUBILITY_GIVEN`.
+    pub solubility: f64,
+    /// Temperature (°C), used with `HB_SOLUBILITY_UREA_AT_TEMPERATURE`.
+    pub temperature_c: f64,
+    /// `HB_SOLUBILITY_GIVEN` or `HB_SOLUBILITY_UREA_AT_TEMPERATURE`.
+    pub solubility_source: u32,
+    /// `HB_METHOD_CUBIC` or `HB_METHOD_EXACT`.
+    pub method: u32,
+    /// `HB_VALIDITY_STRICT` or `HB_VALIDITY_PERMISSIVE`.
+    pub validity: u32,
+}
+
+/// What a sizer derives from its bulk state, as `hygrobond bond --json`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HbSizerInfo {
+    /// Bulk dimensionless pressure F_pK, equation (8) at a = 0.
+    pub f_pk: f64,
+    /// Mean filling angle (degrees), equation (2).
+    pub mean_filling_angle_deg: f64,
+    /// Rupture distance a/dp of the chosen method: larger gaps get no bond.
+    pub rupture_gap_ratio: f64,
+    /// Solubility L (g/g) used in (14).
+    pub solubility: f64,
+    /// 1 - exp(-t_storage/t63) of (13)-(14).
+    pub crystallisation_progress: f64,
+    /// 1 if an input lay outside the model's validity range (permissive only).
+    pub extrapolated: u32,
+}
+
+/// The liquid bridge and solid bond of one pair; all zero when `bridge` is 0
+/// (the gap lies past the rupture distance).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HbPairBond {
+    /// 1 if the pair has a bridge (and a bond), 0 past the rupture distance.
+    pub bridge: u32,
+    /// Local half filling angle (degrees).
+    pub filling_angle_deg: f64,
+    /// Neck radius R2/dp, equation (7).
+    pub liquid_bridge_radius_over_dp: f64,
+    /// Bond radius R_B/dp, equations (13)-(14).
+    pub bond_radius_over_dp: f64,
+    /// Toroidal liquid volume V/dp^3.
+    pub liquid_volume_over_dp3: f64,
+}
+
+/// A bulk state sized once; [`Sizer::pair`] is the per-pair hot path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sizer {
+    pub kernel: BondSizer,
+    pub info: HbSizerInfo,
+}
+
+pub fn validity(v: u32) -> Result<Validity, ApiError> {
+    match v {
+        HB_VALIDITY_STRICT => Ok(Validity::Strict),
+        HB_VALIDITY_PERMISSIVE => Ok(Validity::Permissive),
+        _ => Err(ApiError::invalid_choice(
+            "validity",
+            v as f64,
+            "0 (strict) or 1 (permissive)",
+        )),
+    }
+}
+
+fn method(m: u32) -> Result<FillingAngleMethod, ApiError> {
+    match m {
+        HB_METHOD_CUBIC => Ok(FillingAngleMethod::Cubic),
+        HB_METHOD_EXACT => Ok(FillingAngleMethod::ExactToroidal),
+        _ => Err(ApiError::invalid_choice(
+            "method",
+            m as f64,
+            "0 (cubic) or 1 (exact)",
+        )),
+    }
+}
+
+/// Contact angle (degrees) to the kernel's radians, checked as the CLI does.
+pub fn contact_angle(deg: f64) -> Result<f64, ApiError> {
+    Ok(check("contact_angle_deg", deg, ValidRange::closed_open(0.0, 90.0))?.to_radians())
+}
+
+impl Sizer {
+    /// Equations (2), (6)-(8) and the time factor of (14) for a bulk state.
+    pub fn new(inputs: &HbBondInputs) -> Result<Self, ApiError> {
+        let policy = validity(inputs.validity)?;
+        let method = method(inputs.method)?;
+        let solubility = match inputs.solubility_source {
+            HB_SOLUBILITY_GIVEN => inputs.solubility,
+            HB_SOLUBILITY_UREA_AT_TEMPERATURE => bond::solubility(inputs.temperature_c)?,
+            s => {
+                return Err(ApiError::invalid_choice(
+                    "solubility_source",
+                    s as f64,
+                    "0 (given) or 1 (urea at temperature_c)",
+                ))
+            }
+        };
+        let kernel = BondSizer::new(
+            BondInputs {
+                saturation: inputs.saturation,
+                porosity: inputs.porosity,
+                contact_angle_rad: contact_angle(inputs.contact_angle_deg)?,
+                storage_time_h: inputs.storage_time_h,
+                t63_h: inputs.t63_h,
+                solubility,
+                method,
+            },
+            policy,
+        )?;
+        let info = HbSizerInfo {
+            f_pk: kernel.f_pk,
+            mean_filling_angle_deg: kernel.mean_filling_angle_rad.to_degrees(),
+            rupture_gap_ratio: kernel.rupture_gap_ratio,
+            solubility,
+            crystallisation_progress: kernel.radius_factor / solubility,
+            extrapolated: kernel.extrapolated as u32,
+        };
+        Ok(Self { kernel, info })
+    }
+
+    /// Equations (7), (13)-(14) at the local filling angle of gap `a/dp`.
+    #[inline]
+    pub fn pair(&self, gap_ratio: f64) -> Result<HbPairBond, ApiError> {
+        Ok(match self.kernel.pair(gap_ratio)? {
+            Some(p) => HbPairBond {
+                bridge: 1,
+                filling_angle_deg: p.filling_angle_rad.to_degrees(),
+                liquid_bridge_radius_over_dp: p.liquid_bridge_radius_over_dp,
+                bond_radius_over_dp: p.bond_radius_over_dp,
+                liquid_volume_over_dp3: p.liquid_volume_over_dp3,
+            },
+            None => HbPairBond::default(),
+        })
+    }
+}
+
+/// Mean filling angle (2) and bulk pressure F_pK (8) of a bulk state.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HbBulkState {
+    pub mean_filling_angle_deg: f64,
+    pub f_pk: f64,
+    pub extrapolated: u32,
+}
+
+/// Equations (2)-(4), (6)-(8): `hygrobond bridge` without a gap.
+pub fn bulk_state(
+    saturation: f64,
+    porosity: f64,
+    contact_angle_deg: f64,
+    validity_code: u32,
+) -> Result<HbBulkState, ApiError> {
+    let policy = validity(validity_code)?;
+    let delta = contact_angle(contact_angle_deg)?;
+    let beta = filling::mean_filling_angle(saturation, porosity, delta, None, policy)?;
+    let f_pk = capillary::bulk_pressure(beta.value, delta)?;
+    Ok(HbBulkState {
+        mean_filling_angle_deg: beta.value.to_degrees(),
+        f_pk,
+        extrapolated: beta.extrapolated as u32,
+    })
+}
+
+/// The stable exact toroidal bridge at a pressure and gap; zero past rupture.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HbToroidalBridge {
+    pub bridge: u32,
+    pub filling_angle_deg: f64,
+    pub r1_over_dp: f64,
+    pub r2_over_dp: f64,
+    pub volume_over_dp3: f64,
+    pub force_over_pi_gamma_dp: f64,
+}
+
+/// The exact toroidal bridge (6)-(8) at `F_pK` and `a/dp`.
+pub fn toroidal_bridge(
+    f_pk: f64,
+    gap_ratio: f64,
+    contact_angle_deg: f64,
+) -> Result<HbToroidalBridge, ApiError> {
+    let delta = contact_angle(contact_angle_deg)?;
+    Ok(match toroidal::bridge(f_pk, gap_ratio, delta)? {
+        Some(b) => HbToroidalBridge {
+            bridge: 1,
+            filling_angle_deg: b.filling_angle_rad.to_degrees(),
+            r1_over_dp: b.radii.r1,
+            r2_over_dp: b.radii.r2,
+            volume_over_dp3: b.volume_over_dp3,
+            force_over_pi_gamma_dp: b.force_over_pi_gamma_dp,
+        },
+        None => HbToroidalBridge::default(),
+    })
+}
+
+/// Rupture point of the exact toroidal isobar.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HbRupture {
+    pub gap_ratio: f64,
+    pub filling_angle_deg: f64,
+}
+
+pub fn toroidal_rupture(f_pk: f64, contact_angle_deg: f64) -> Result<HbRupture, ApiError> {
+    let r = toroidal::rupture(f_pk, contact_angle(contact_angle_deg)?)?;
+    Ok(HbRupture {
+        gap_ratio: r.gap_ratio,
+        filling_angle_deg: r.filling_angle_rad.to_degrees(),
+    })
+}
+
+/// The cubic's filling angle at a gap; `bridge` 0 past its rupture distance.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HbCubicRoot {
+    pub bridge: u32,
+    pub filling_angle_deg: f64,
+    pub rupture_gap_ratio: f64,
+    pub extrapolated: u32,
+}
+
+/// Equations (9)-(12): the cubic's stable root at `F_pK` and `a/dp`.
+pub fn cubic_filling_angle(
+    f_pk: f64,
+    gap_ratio: f64,
+    contact_angle_deg: f64,
+    validity_code: u32,
+) -> Result<HbCubicRoot, ApiError> {
+    let policy = validity(validity_code)?;
+    let delta = contact_angle(contact_angle_deg)?;
+    let c = cubic::filling_angle(f_pk, gap_ratio, delta, policy)?;
+    Ok(HbCubicRoot {
+        bridge: c.value.filling_angle_rad.is_some() as u32,
+        filling_angle_deg: c.value.filling_angle_rad.map_or(0.0, f64::to_degrees),
+        rupture_gap_ratio: c.value.rupture_gap_ratio,
+        extrapolated: c.extrapolated as u32,
+    })
+}
+
+/// Equations (6)-(7): `R1/dp`, `R2/dp` at filling angle (deg) and gap.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HbRadii {
+    pub r1_over_dp: f64,
+    pub r2_over_dp: f64,
+}
+
+pub fn bridge_radii(
+    filling_angle_deg: f64,
+    gap_ratio: f64,
+    contact_angle_deg: f64,
+) -> Result<HbRadii, ApiError> {
+    let r = capillary::radii(
+        filling_angle_deg.to_radians(),
+        gap_ratio,
+        contact_angle(contact_angle_deg)?,
+    )?;
+    Ok(HbRadii {
+        r1_over_dp: r.r1,
+        r2_over_dp: r.r2,
+    })
+}
+
+/// Table 4: moisture content X (fraction) of urea at RH (%).
+pub fn sorption_moisture_content(relative_humidity_pct: f64) -> Result<f64, ApiError> {
+    Ok(moisture::sorption_moisture_content(relative_humidity_pct)?)
+}
+
+/// Equation (16): saturation from moisture content.
+pub fn saturation_from_moisture(x: f64, eps: f64, rho_p: f64, rho_l: f64) -> Result<f64, ApiError> {
+    Ok(moisture::saturation_from_moisture(x, eps, rho_p, rho_l)?)
+}
+
+/// Equation (1): saturation from volumes.
+pub fn saturation_from_volumes(v_l: f64, eps: f64, v_total: f64) -> Result<f64, ApiError> {
+    Ok(moisture::saturation_from_volumes(v_l, eps, v_total)?)
+}
+
+/// Equation (15): moisture content from masses.
+pub fn moisture_content(m_l: f64, m_dry: f64) -> Result<f64, ApiError> {
+    Ok(moisture::moisture_content(m_l, m_dry)?)
+}
+
+/// IAPWS saturated-liquid density of water (kg/m^3) at `temperature_c`.
+pub fn water_density(temperature_c: f64) -> Result<f64, ApiError> {
+    Ok(water::liquid_density_kg_m3(temperature_c)?)
+}
+
+/// IAPWS surface tension of water (N/m) at `temperature_c`.
+pub fn water_surface_tension(temperature_c: f64) -> Result<f64, ApiError> {
+    Ok(water::surface_tension_n_m(temperature_c)?)
+}
+
+/// Table 3: solubility of urea (g/g) at `temperature_c`.
+pub fn solubility(temperature_c: f64) -> Result<f64, ApiError> {
+    Ok(bond::solubility(temperature_c)?)
+}
+
+/// Equation (14): `R_B = L R2 (1 - exp(-t/t63))`.
+pub fn bond_radius(r2: f64, t: f64, t63: f64, l: f64) -> Result<f64, ApiError> {
+    Ok(bond::bond_radius(r2, t, t63, l)?)
+}
+
+/// Equations (17)-(18): `k_N = E / dp` (N/m^3).
+pub fn normal_stiffness_per_area(e: f64, dp: f64) -> Result<f64, ApiError> {
+    Ok(stiffness::normal_stiffness_per_area(e, dp)?)
+}
+
+/// Equations (17), (19): `k_T = E / (2 R_B)` (N/m^3).
+pub fn shear_stiffness_per_area(e: f64, rb: f64) -> Result<f64, ApiError> {
+    Ok(stiffness::shear_stiffness_per_area(e, rb)?)
+}
