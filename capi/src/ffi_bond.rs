@@ -20,12 +20,12 @@ pub struct HbBondResult {
     pub pair: HbPairBond,
 }
 
-fn inputs<'a>(p: *const HbBondInputs) -> Result<&'a HbBondInputs, ApiError> {
+fn deref_inputs<'a>(p: *const HbBondInputs) -> Result<&'a HbBondInputs, ApiError> {
     // SAFETY: the caller passes NULL or a valid HbBondInputs.
     unsafe { p.as_ref() }.ok_or(ApiError::null("inputs"))
 }
 
-fn sizer<'a>(p: *const HbBondSizer) -> Result<&'a Sizer, ApiError> {
+fn deref_sizer<'a>(p: *const HbBondSizer) -> Result<&'a Sizer, ApiError> {
     // SAFETY: the caller passes NULL or a sizer from hb_bond_sizer_new not yet freed.
     unsafe { p.as_ref() }
         .map(|s| &s.sizer)
@@ -39,12 +39,12 @@ fn sizer<'a>(p: *const HbBondSizer) -> Result<&'a Sizer, ApiError> {
 /// `inputs`, `out` and `err` are NULL or valid pointers.
 #[no_mangle]
 pub unsafe extern "C" fn hb_bond_sizer_new(
-    inputs_ptr: *const HbBondInputs,
+    inputs: *const HbBondInputs,
     out: *mut *mut HbBondSizer,
     err: *mut HbError,
 ) -> HbStatus {
     scalar(err, out, || {
-        let sizer = Sizer::new(inputs(inputs_ptr)?)?;
+        let sizer = Sizer::new(deref_inputs(inputs)?)?;
         Ok(Box::into_raw(Box::new(HbBondSizer { sizer })))
     })
 }
@@ -68,11 +68,11 @@ pub unsafe extern "C" fn hb_bond_sizer_free(sizer: *mut HbBondSizer) {
 /// Pointers are NULL or valid.
 #[no_mangle]
 pub unsafe extern "C" fn hb_bond_sizer_info(
-    sizer_ptr: *const HbBondSizer,
+    sizer: *const HbBondSizer,
     out: *mut HbSizerInfo,
     err: *mut HbError,
 ) -> HbStatus {
-    scalar(err, out, || Ok(sizer(sizer_ptr)?.info))
+    scalar(err, out, || Ok(deref_sizer(sizer)?.info))
 }
 
 /// Bond of one pair at gap `a/dp` (negative for overlap): equations (7), (9)-(14).
@@ -81,12 +81,12 @@ pub unsafe extern "C" fn hb_bond_sizer_info(
 /// Pointers are NULL or valid.
 #[no_mangle]
 pub unsafe extern "C" fn hb_bond_sizer_pair(
-    sizer_ptr: *const HbBondSizer,
+    sizer: *const HbBondSizer,
     gap_ratio: f64,
     out: *mut HbPairBond,
     err: *mut HbError,
 ) -> HbStatus {
-    scalar(err, out, || sizer(sizer_ptr)?.pair(gap_ratio))
+    scalar(err, out, || deref_sizer(sizer)?.pair(gap_ratio))
 }
 
 /// Check the array pointers of an array call; `n = 0` accepts NULL.
@@ -114,7 +114,7 @@ fn arrays<'a, T>(
 }
 
 fn array_call<T>(
-    sizer_ptr: *const HbBondSizer,
+    sizer: *const HbBondSizer,
     gaps: *const f64,
     n: usize,
     out: *mut T,
@@ -123,7 +123,7 @@ fn array_call<T>(
 ) -> HbStatus {
     let mut unit = ();
     guarded(err, &mut unit, || {
-        let s = sizer(sizer_ptr).map_err(|e| (e, -1))?;
+        let s = deref_sizer(sizer).map_err(|e| (e, -1))?;
         let (g, o) = arrays(gaps, out, n).map_err(|e| (e, -1))?;
         for (k, (dst, &gap)) in o.iter_mut().zip(g).enumerate() {
             *dst = each(s, gap).map_err(|e| (e, k as i64))?;
@@ -140,13 +140,13 @@ fn array_call<T>(
 /// `gap_ratios` and `out` hold `n` elements (or are NULL with `n = 0`).
 #[no_mangle]
 pub unsafe extern "C" fn hb_bond_sizer_pairs(
-    sizer_ptr: *const HbBondSizer,
+    sizer: *const HbBondSizer,
     gap_ratios: *const f64,
     n: usize,
     out: *mut HbPairBond,
     err: *mut HbError,
 ) -> HbStatus {
-    array_call(sizer_ptr, gap_ratios, n, out, err, |s, g| s.pair(g))
+    array_call(sizer, gap_ratios, n, out, err, |s, g| s.pair(g))
 }
 
 /// Bond radii `R_B/dp` of `n` pairs (0 past the rupture distance): the lean
@@ -156,20 +156,15 @@ pub unsafe extern "C" fn hb_bond_sizer_pairs(
 /// `gap_ratios` and `bond_radius_over_dp` hold `n` elements (or are NULL with `n = 0`).
 #[no_mangle]
 pub unsafe extern "C" fn hb_bond_sizer_bond_radii(
-    sizer_ptr: *const HbBondSizer,
+    sizer: *const HbBondSizer,
     gap_ratios: *const f64,
     n: usize,
     bond_radius_over_dp: *mut f64,
     err: *mut HbError,
 ) -> HbStatus {
-    array_call(
-        sizer_ptr,
-        gap_ratios,
-        n,
-        bond_radius_over_dp,
-        err,
-        |s, g| Ok(s.pair(g)?.bond_radius_over_dp),
-    )
+    array_call(sizer, gap_ratios, n, bond_radius_over_dp, err, |s, g| {
+        Ok(s.pair(g)?.bond_radius_over_dp)
+    })
 }
 
 /// Size a bulk state and one pair: the numbers of `hygrobond bond --json`.
@@ -178,13 +173,13 @@ pub unsafe extern "C" fn hb_bond_sizer_bond_radii(
 /// Pointers are NULL or valid.
 #[no_mangle]
 pub unsafe extern "C" fn hb_bond_pair(
-    inputs_ptr: *const HbBondInputs,
+    inputs: *const HbBondInputs,
     gap_ratio: f64,
     out: *mut HbBondResult,
     err: *mut HbError,
 ) -> HbStatus {
     scalar(err, out, || {
-        let s = Sizer::new(inputs(inputs_ptr)?)?;
+        let s = Sizer::new(deref_inputs(inputs)?)?;
         Ok(HbBondResult {
             info: s.info,
             pair: s.pair(gap_ratio)?,
