@@ -32,17 +32,24 @@ pub fn param_name(e: &KernelError) -> &'static str {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ApiError {
     pub status: HbStatus,
-    /// The parameter's name (`contact_angle_deg`, `gap_ratio`, `f_pk`, ...).
-    pub parameter: &'static str,
-    pub value: f64,
-    /// The valid range; for `HB_ERR_INVALID_ARGUMENT` the valid choices' span.
-    pub valid: ValidRange,
-    /// The kernel's error when the kernel rejected the input.
-    pub kernel: Option<KernelError>,
-    /// Scale from the kernel's unit to this API's (rad -> deg), 1 otherwise.
-    pub scale: f64,
-    /// For `HB_ERR_INVALID_ARGUMENT`: what the valid choices are.
-    pub choices: &'static str,
+    source: Source,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Source {
+    /// The kernel rejected it; `name` and `scale` (rad -> deg) are this API's.
+    Kernel {
+        err: KernelError,
+        name: &'static str,
+        scale: f64,
+    },
+    /// This API rejected it; `choices` describes valid choices or pointers.
+    Api {
+        parameter: &'static str,
+        value: f64,
+        valid: ValidRange,
+        choices: &'static str,
+    },
 }
 
 impl ApiError {
@@ -50,66 +57,90 @@ impl ApiError {
     pub fn out_of_range(parameter: &'static str, value: f64, valid: ValidRange) -> Self {
         Self {
             status: HB_ERR_OUT_OF_RANGE,
-            parameter,
-            value,
-            valid,
-            kernel: None,
-            scale: 1.0,
-            choices: "",
+            source: Source::Api {
+                parameter,
+                value,
+                valid,
+                choices: "",
+            },
+        }
+    }
+
+    fn with(status: HbStatus, parameter: &'static str, value: f64, choices: &'static str) -> Self {
+        Self {
+            status,
+            source: Source::Api {
+                parameter,
+                value,
+                valid: ValidRange::closed(0.0, 0.0),
+                choices,
+            },
         }
     }
 
     /// A choice that is none of its constants.
     pub fn invalid_choice(parameter: &'static str, value: f64, choices: &'static str) -> Self {
-        Self {
-            status: HB_ERR_INVALID_ARGUMENT,
-            choices,
-            ..Self::out_of_range(parameter, value, ValidRange::closed(0.0, 1.0))
-        }
+        Self::with(HB_ERR_INVALID_ARGUMENT, parameter, value, choices)
     }
 
     /// A NULL pointer where one was required.
     pub fn null(parameter: &'static str) -> Self {
-        Self {
-            status: HB_ERR_NULL_POINTER,
-            choices: "a non-NULL pointer",
-            ..Self::out_of_range(parameter, 0.0, ValidRange::closed(0.0, 0.0))
-        }
+        Self::with(HB_ERR_NULL_POINTER, parameter, 0.0, "a non-NULL pointer")
     }
 
     /// A caught panic (never expected).
     pub fn panic() -> Self {
-        Self {
-            status: HB_ERR_PANIC,
-            choices: "no panic (this is a bug in hygrobond)",
-            ..Self::null("internal")
+        Self::with(
+            HB_ERR_PANIC,
+            "internal",
+            0.0,
+            "no panic (a bug in hygrobond)",
+        )
+    }
+
+    /// The parameter's name in this API (`contact_angle_deg`, `gap_ratio`, `f_pk`, ...).
+    pub fn parameter(&self) -> &'static str {
+        match self.source {
+            Source::Kernel { name, .. } => name,
+            Source::Api { parameter, .. } => parameter,
+        }
+    }
+
+    /// The rejected value, in this API's unit.
+    pub fn value(&self) -> f64 {
+        match self.source {
+            Source::Kernel { err, scale, .. } => err.value * scale,
+            Source::Api { value, .. } => value,
+        }
+    }
+
+    /// The valid range, in this API's unit (for a choice: meaningless, see the message).
+    pub fn valid(&self) -> ValidRange {
+        match self.source {
+            Source::Kernel { err, scale, .. } => ValidRange {
+                min: err.valid.min * scale,
+                max: err.valid.max * scale,
+                ..err.valid
+            },
+            Source::Api { valid, .. } => valid,
         }
     }
 }
 
 impl From<KernelError> for ApiError {
     /// Translate the kernel's radians into this API's degrees.
-    fn from(e: KernelError) -> Self {
-        let (parameter, scale) = match param_name(&e) {
+    fn from(err: KernelError) -> Self {
+        let (name, scale) = match param_name(&err) {
             "contact_angle_rad" => ("contact_angle_deg", DEG),
             "filling_angle_rad" => ("filling_angle_deg", DEG),
             other => (other, 1.0),
         };
         Self {
-            status: match e.kind {
+            status: match err.kind {
                 ErrorKind::OutOfRange => HB_ERR_OUT_OF_RANGE,
                 ErrorKind::OutsideModelValidity => HB_ERR_OUTSIDE_MODEL_VALIDITY,
             },
-            parameter,
-            value: e.value * scale,
-            valid: ValidRange {
-                min: e.valid.min * scale,
-                max: e.valid.max * scale,
-                ..e.valid
-            },
-            kernel: Some(e),
-            scale,
-            choices: "",
+            source: Source::Kernel { err, name, scale },
         }
     }
 }
@@ -123,13 +154,16 @@ impl fmt::Display for Range<'_> {
 
 impl fmt::Display for ApiError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match (self.kernel, self.status) {
-            // The kernel's own message where its names are ours.
-            (Some(k), _) if self.scale == 1.0 => write!(f, "{k}"),
-            (_, HB_ERR_INVALID_ARGUMENT | HB_ERR_NULL_POINTER | HB_ERR_PANIC) => write!(
+        match self.source {
+            // The kernel's own message where its names and units are ours.
+            Source::Kernel {
+                err, scale: 1.0, ..
+            } => write!(f, "{err}"),
+            Source::Api { choices, .. } if !choices.is_empty() => write!(
                 f,
-                "{} = {} is invalid; valid: {}",
-                self.parameter, self.value, self.choices
+                "{} = {} is invalid; valid: {choices}",
+                self.parameter(),
+                self.value()
             ),
             _ => {
                 let what = if self.status == HB_ERR_OUTSIDE_MODEL_VALIDITY {
@@ -137,13 +171,9 @@ impl fmt::Display for ApiError {
                 } else {
                     "is out of range"
                 };
-                write!(
-                    f,
-                    "{} = {} {what}; valid: {}",
-                    self.parameter,
-                    self.value,
-                    Range(&self.valid, self.parameter)
-                )
+                let name = self.parameter();
+                write!(f, "{name} = {} {what}; valid: ", self.value())?;
+                write!(f, "{}", Range(&self.valid(), name))
             }
         }
     }

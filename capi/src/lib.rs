@@ -107,12 +107,13 @@ fn report(err: *mut HbError, e: &ApiError, index: i64) {
     };
     out.status = e.status;
     out.index = index;
-    out.value = e.value;
-    out.min = e.valid.min;
-    out.max = e.valid.max;
-    out.min_inclusive = e.valid.min_inclusive as u32;
-    out.max_inclusive = e.valid.max_inclusive as u32;
-    write_c_str(&mut out.parameter, format_args!("{}", e.parameter));
+    let valid = e.valid();
+    out.value = e.value();
+    out.min = valid.min;
+    out.max = valid.max;
+    out.min_inclusive = valid.min_inclusive as u32;
+    out.max_inclusive = valid.max_inclusive as u32;
+    write_c_str(&mut out.parameter, format_args!("{}", e.parameter()));
     if index >= 0 {
         write_c_str(&mut out.message, format_args!("element {index}: {e}"));
     } else {

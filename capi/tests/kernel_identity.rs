@@ -1,0 +1,172 @@
+//! The C ABI returns the kernel's numbers bit for bit (random inputs), its
+//! array calls equal its scalar call, and one sizer shared by threads gives
+//! the serial results.
+
+use hygrobond_c::*;
+use hygrobond_kernel::sizing::{BondInputs, BondSizer, FillingAngleMethod};
+use hygrobond_kernel::{capillary, filling, toroidal, Validity};
+use proptest::prelude::*;
+use std::ptr::null_mut;
+
+fn c_inputs(s: f64, eps: f64, delta_deg: f64, t: f64, t63: f64, exact: bool) -> HbBondInputs {
+    HbBondInputs {
+        saturation: s,
+        porosity: eps,
+        contact_angle_deg: delta_deg,
+        storage_time_h: t,
+        t63_h: t63,
+        solubility: 1.0,
+        temperature_c: 0.0,
+        solubility_source: HB_SOLUBILITY_GIVEN,
+        method: exact as u32,
+        validity: HB_VALIDITY_STRICT,
+    }
+}
+
+fn kernel_sizer(i: &HbBondInputs) -> Result<BondSizer, hygrobond_kernel::KernelError> {
+    let inputs = BondInputs {
+        saturation: i.saturation,
+        porosity: i.porosity,
+        contact_angle_rad: i.contact_angle_deg.to_radians(),
+        storage_time_h: i.storage_time_h,
+        t63_h: i.t63_h,
+        solubility: i.solubility,
+        method: if i.method == HB_METHOD_EXACT {
+            FillingAngleMethod::ExactToroidal
+        } else {
+            FillingAngleMethod::Cubic
+        },
+    };
+    BondSizer::new(inputs, Validity::Strict)
+}
+
+fn new_sizer(i: &HbBondInputs) -> *mut HbBondSizer {
+    let mut s = null_mut();
+    // SAFETY: valid pointers.
+    unsafe { hb_bond_sizer_new(i, &mut s, null_mut()) };
+    s
+}
+
+/// The status the C ABI must return for a kernel error.
+fn status_of(e: &hygrobond_kernel::KernelError) -> HbStatus {
+    match e.kind {
+        hygrobond_kernel::ErrorKind::OutOfRange => HB_ERR_OUT_OF_RANGE,
+        hygrobond_kernel::ErrorKind::OutsideModelValidity => HB_ERR_OUTSIDE_MODEL_VALIDITY,
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn pair_is_the_kernels(
+        s in 0.05f64..0.3, eps in 0.3f64..0.5, gaps in prop::collection::vec(-0.02f64..0.2, 1..40),
+        t in 0.0f64..48.0, t63 in 0.5f64..24.0, exact: bool, delta in 0.0f64..40.0,
+    ) {
+        let inputs = c_inputs(s, eps, if exact { delta } else { 0.0 }, t, t63, exact);
+        // Some random states lie outside the model (F_pK < 0): then both reject them.
+        let sizer = new_sizer(&inputs);
+        let kernel = match kernel_sizer(&inputs) {
+            Ok(k) => k,
+            Err(e) => {
+                let mut err = HbError { status: 0, index: 0, value: 0.0, min: 0.0, max: 0.0, min_inclusive: 0, max_inclusive: 0, parameter: [0; 32], message: [0; 256] };
+                let mut p = null_mut();
+                prop_assert_eq!(unsafe { hb_bond_sizer_new(&inputs, &mut p, &mut err) }, status_of(&e));
+                prop_assert!(sizer.is_null() && p.is_null());
+                prop_assert_eq!(err.value.to_bits(), e.value.to_bits());
+                return Ok(());
+            }
+        };
+        let mut info = HbSizerInfo::default();
+        unsafe { hb_bond_sizer_info(sizer, &mut info, null_mut()) };
+        prop_assert_eq!(info.f_pk.to_bits(), kernel.f_pk.to_bits());
+        prop_assert_eq!(info.rupture_gap_ratio.to_bits(), kernel.rupture_gap_ratio.to_bits());
+        // The cubic's branch ends above some overlaps: keep the gaps the kernel accepts.
+        let gaps: Vec<f64> = gaps.into_iter().filter(|&g| kernel.pair(g).is_ok()).collect();
+        let mut arr = vec![HbPairBond::default(); gaps.len()];
+        let mut radii = vec![0.0; gaps.len()];
+        unsafe {
+            prop_assert_eq!(hb_bond_sizer_pairs(sizer, gaps.as_ptr(), gaps.len(), arr.as_mut_ptr(), null_mut()), HB_OK);
+            prop_assert_eq!(hb_bond_sizer_bond_radii(sizer, gaps.as_ptr(), gaps.len(), radii.as_mut_ptr(), null_mut()), HB_OK);
+        }
+        for (k, &g) in gaps.iter().enumerate() {
+            let mut c = HbPairBond::default();
+            prop_assert_eq!(unsafe { hb_bond_sizer_pair(sizer, g, &mut c, null_mut()) }, HB_OK);
+            prop_assert_eq!(arr[k], c);
+            match kernel.pair(g).expect("filtered") {
+                Some(p) => {
+                    prop_assert_eq!(c.bridge, 1);
+                    prop_assert_eq!(c.filling_angle_deg.to_bits(), p.filling_angle_rad.to_degrees().to_bits());
+                    prop_assert_eq!(c.bond_radius_over_dp.to_bits(), p.bond_radius_over_dp.to_bits());
+                    prop_assert_eq!(radii[k].to_bits(), p.bond_radius_over_dp.to_bits());
+                    prop_assert_eq!(c.liquid_bridge_radius_over_dp.to_bits(), p.liquid_bridge_radius_over_dp.to_bits());
+                    prop_assert_eq!(c.liquid_volume_over_dp3.to_bits(), p.liquid_volume_over_dp3.to_bits());
+                }
+                None => prop_assert_eq!((c, radii[k]), (HbPairBond::default(), 0.0)),
+            }
+        }
+        unsafe { hb_bond_sizer_free(sizer) };
+    }
+
+    #[test]
+    fn bulk_state_and_toroid_are_the_kernels(
+        s in 0.05f64..0.3, eps in 0.3f64..0.5, delta in 0.0f64..40.0, gap in -0.02f64..0.2,
+    ) {
+        let mut b = HbBulkState::default();
+        let status = unsafe { hb_bulk_state(s, eps, delta, HB_VALIDITY_STRICT, &mut b, null_mut()) };
+        let d = delta.to_radians();
+        let beta = filling::mean_filling_angle(s, eps, d, None, Validity::Strict).unwrap().value;
+        let f = match capillary::bulk_pressure(beta, d) {
+            Ok(f) => f,
+            Err(e) => {
+                prop_assert_eq!(status, status_of(&e));
+                return Ok(());
+            }
+        };
+        prop_assert_eq!(status, HB_OK);
+        prop_assert_eq!(b.f_pk.to_bits(), f.to_bits());
+        prop_assert_eq!(b.mean_filling_angle_deg.to_bits(), beta.to_degrees().to_bits());
+        let mut t = HbToroidalBridge::default();
+        let status = unsafe { hb_toroidal_bridge(f, gap, delta, &mut t, null_mut()) };
+        let exact = toroidal::bridge(f, gap, d);
+        prop_assert_eq!(status, exact.as_ref().map_or_else(status_of, |_| HB_OK));
+        match exact.unwrap_or(None) {
+            Some(k) => {
+                prop_assert_eq!(t.r2_over_dp.to_bits(), k.radii.r2.to_bits());
+                prop_assert_eq!(t.force_over_pi_gamma_dp.to_bits(), k.force_over_pi_gamma_dp.to_bits());
+                prop_assert_eq!(t.volume_over_dp3.to_bits(), k.volume_over_dp3.to_bits());
+            }
+            None => prop_assert_eq!(t, HbToroidalBridge::default()),
+        }
+    }
+}
+
+#[test]
+fn one_sizer_shared_by_threads_gives_the_serial_results() {
+    let inputs = c_inputs(0.3, 0.46, 0.0, 12.0, 12.0, true);
+    let sizer = new_sizer(&inputs) as usize; // shared read-only; usize to cross threads
+    let gaps: Vec<f64> = (0..4000)
+        .map(|k| -0.01 + 0.14 * k as f64 / 4000.0)
+        .collect();
+    let serial: Vec<HbPairBond> = gaps
+        .iter()
+        .map(|&g| {
+            let mut o = HbPairBond::default();
+            unsafe { hb_bond_sizer_pair(sizer as *const _, g, &mut o, null_mut()) };
+            o
+        })
+        .collect();
+    std::thread::scope(|scope| {
+        for part in 0..4 {
+            let (gaps, serial) = (&gaps, &serial);
+            scope.spawn(move || {
+                for k in (part..gaps.len()).step_by(4) {
+                    let mut o = HbPairBond::default();
+                    unsafe { hb_bond_sizer_pair(sizer as *const _, gaps[k], &mut o, null_mut()) };
+                    assert_eq!(o, serial[k]);
+                }
+            });
+        }
+    });
+    unsafe { hb_bond_sizer_free(sizer as *mut _) };
+}
