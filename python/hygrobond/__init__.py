@@ -1,0 +1,282 @@
+"""hygrobond: the verified kernel of the Haber & Kartnig (2020) solid-bridge model.
+
+The same compiled Rust kernel as the ``hygrobond`` command and the C ABI
+(``libhygrobond_c``), vectorised over numpy arrays: every function broadcasts
+its array arguments (float64), returns arrays of the broadcast shape, and
+returns Python floats/bools when all arguments are scalars. Angles are in
+degrees, lengths over the particle diameter ``dp`` (``gap_ratio = a/dp``).
+
+Bad input raises ``ValueError`` naming the parameter, its value and its
+valid range (and the element's flat index for arrays).
+
+Equations (numbers as in the paper):
+
+==========================  =====================================
+``bulk_state``              (2)-(4), (6)-(8)
+``toroidal_bridge``         exact toroid (6)-(8), volume, force
+``toroidal_rupture``        rupture of the exact toroid
+``cubic_filling_angle``     (9)-(12)
+``bridge_radii``            (6), (7)
+``saturation_from_volumes`` (1)
+``moisture_content``        (15)
+``saturation_from_moisture`` (16)
+``sorption_moisture_content`` Table 4
+``solubility``              Table 3
+``bond_radius``             (13), (14)
+``normal_stiffness_per_area`` (17), (18)
+``shear_stiffness_per_area``  (17), (19)
+``BondSizer``               (2)-(14) chained, as ``hygrobond bond``
+==========================  =====================================
+"""
+
+import numpy as np
+
+from . import _native
+
+__all__ = [
+    "ABI_VERSION", "BondSizer", "bulk_state", "toroidal_bridge", "toroidal_rupture",
+    "cubic_filling_angle", "bridge_radii", "sorption_moisture_content",
+    "saturation_from_moisture", "saturation_from_volumes", "moisture_content",
+    "water_density", "water_surface_tension", "solubility", "bond_radius",
+    "normal_stiffness_per_area", "shear_stiffness_per_area",
+]
+
+#: ``(major, minor, patch)`` of the C ABI underneath (docs/embedding.md).
+ABI_VERSION = (_native.abi_version() >> 16, (_native.abi_version() >> 8) & 255,
+               _native.abi_version() & 255)
+
+_METHODS = {"cubic": 0, "exact": 1}
+_VALIDITIES = {"strict": 0, "permissive": 1}
+
+
+def _choice(name, value, choices):
+    if value not in choices:
+        raise ValueError(f"{name} = {value!r} is invalid; valid: {' or '.join(map(repr, choices))}")
+    return choices[value]
+
+
+def _vectorised(native, args, extra=(), bools=()):
+    """Broadcast ``args`` to float64, call ``native`` on flat contiguous
+    arrays, reshape; Python scalars if every argument was a scalar."""
+    arrays = np.broadcast_arrays(*[np.asarray(a, dtype=np.float64) for a in args])
+    shape = arrays[0].shape
+    flat = [np.ascontiguousarray(a).reshape(-1) for a in arrays]
+    outs = native(*flat, *extra)
+    single = not isinstance(outs, (list, tuple))
+    outs = [outs] if single else list(outs)
+    for k in bools:
+        outs[k] = outs[k] != 0.0
+    outs = [o.reshape(shape) for o in outs]
+    if shape == ():
+        outs = [o.item() for o in outs]
+    return outs[0] if single else outs
+
+
+def _no_bridge_nan(bridge, *values):
+    """NaN (JSON's null) where there is no bridge; scalars become None."""
+    if isinstance(bridge, bool):
+        return [v if bridge else None for v in values]
+    return [np.where(bridge, v, np.nan) for v in values]
+
+
+def bulk_state(saturation, porosity, contact_angle_deg=0.0, validity="strict"):
+    """Mean filling angle (2) with C_delta (4) and the bulk dimensionless
+    pressure F_pK (8) at a = 0, as ``hygrobond bridge``.
+
+    Returns a dict with ``mean_filling_angle_deg``, ``f_pk``, ``extrapolated``.
+    """
+    v = _choice("validity", validity, _VALIDITIES)
+    beta, f, ex = _vectorised(_native.bulk_state, (saturation, porosity, contact_angle_deg),
+                              (v,), bools=(2,))
+    return {"mean_filling_angle_deg": beta, "f_pk": f, "extrapolated": ex}
+
+
+def toroidal_bridge(f_pk, gap_ratio, contact_angle_deg=0.0):
+    """The stable exact toroidal bridge (6)-(8) at pressure F_pK and gap a/dp:
+    filling angle, R1/dp, R2/dp, V/dp^3 and F/(pi gamma dp) (gorge method).
+
+    Keys as ``hygrobond bridge --gap-ratio``: ``bridge``, ``beta_exact_deg``,
+    ``r1_over_dp``, ``r2_over_dp``, ``volume_over_dp3``,
+    ``force_over_pi_gamma_dp``; None/NaN past the rupture distance.
+    """
+    b, beta, r1, r2, vol, force = _vectorised(
+        _native.toroidal_bridge, (f_pk, gap_ratio, contact_angle_deg), bools=(0,))
+    beta, r1, r2, vol, force = _no_bridge_nan(b, beta, r1, r2, vol, force)
+    return {"bridge": b, "beta_exact_deg": beta, "r1_over_dp": r1, "r2_over_dp": r2,
+            "volume_over_dp3": vol, "force_over_pi_gamma_dp": force}
+
+
+def toroidal_rupture(f_pk, contact_angle_deg=0.0):
+    """Rupture point of the exact toroidal isobar F_pK: ``rupture_gap_ratio``
+    (largest gap a bridge spans) and ``rupture_beta_deg``."""
+    gap, beta = _vectorised(_native.toroidal_rupture, (f_pk, contact_angle_deg))
+    return {"rupture_gap_ratio": gap, "rupture_beta_deg": beta}
+
+
+def cubic_filling_angle(f_pk, gap_ratio, contact_angle_deg=0.0, validity="strict"):
+    """Filling angle on the stable branch of the cubic (9)-(12) at F_pK and a/dp.
+
+    Keys: ``bridge_cubic``, ``beta_cubic_deg`` (None/NaN past the cubic's
+    rupture), ``rupture_gap_ratio_cubic``, ``extrapolated``.
+    """
+    v = _choice("validity", validity, _VALIDITIES)
+    b, beta, rup, ex = _vectorised(_native.cubic_filling_angle,
+                                   (f_pk, gap_ratio, contact_angle_deg), (v,), bools=(0, 3))
+    (beta,) = _no_bridge_nan(b, beta)
+    return {"bridge_cubic": b, "beta_cubic_deg": beta, "rupture_gap_ratio_cubic": rup,
+            "extrapolated": ex}
+
+
+def bridge_radii(filling_angle_deg, gap_ratio, contact_angle_deg=0.0):
+    """Equations (6)-(7): meniscus radius R1/dp and neck radius R2/dp.
+    Returns ``(r1_over_dp, r2_over_dp)``."""
+    r1, r2 = _vectorised(_native.bridge_radii, (filling_angle_deg, gap_ratio, contact_angle_deg))
+    return r1, r2
+
+
+def sorption_moisture_content(relative_humidity_pct):
+    """Table 4: moisture content X (fraction) of urea at 25 °C from RH (%), 12-97 %."""
+    return _vectorised(_native.sorption_moisture_content, (relative_humidity_pct,))
+
+
+def saturation_from_moisture(moisture_content, porosity, particle_density_kg_m3,
+                             liquid_density_kg_m3=None):
+    """Equation (16): S = X (1 - eps)/eps rho_p/rho_l. Without
+    ``liquid_density_kg_m3`` the IAPWS density of water at 25 °C (the
+    isotherm's temperature) is used, as ``hygrobond moisture``."""
+    if liquid_density_kg_m3 is None:
+        liquid_density_kg_m3 = water_density(25.0)
+    return _vectorised(_native.saturation_from_moisture,
+                       (moisture_content, porosity, particle_density_kg_m3, liquid_density_kg_m3))
+
+
+def saturation_from_volumes(liquid_volume_m3, porosity, total_volume_m3):
+    """Equation (1): S = V_liquid / (eps V_total)."""
+    return _vectorised(_native.saturation_from_volumes,
+                       (liquid_volume_m3, porosity, total_volume_m3))
+
+
+def moisture_content(liquid_mass_kg, dry_particle_mass_kg):
+    """Equation (15): X = m_liquid / m_particle,dry."""
+    return _vectorised(_native.moisture_content, (liquid_mass_kg, dry_particle_mass_kg))
+
+
+def water_density(temperature_c):
+    """Density of saturated liquid water (kg/m^3), IAPWS SR1-86(1992)."""
+    return _vectorised(_native.water_density, (temperature_c,))
+
+
+def water_surface_tension(temperature_c):
+    """Surface tension of water (N/m), IAPWS R1-76(2014)."""
+    return _vectorised(_native.water_surface_tension, (temperature_c,))
+
+
+def solubility(temperature_c):
+    """Table 3: solubility L (g/g) of urea in water at 0-100 °C (linear in ln L)."""
+    return _vectorised(_native.solubility, (temperature_c,))
+
+
+def bond_radius(liquid_bridge_radius, storage_time_h, t63_h, solubility=1.0):
+    """Equation (14): R_B = L R2 (1 - exp(-t_storage/t63)); (13) for L = 1."""
+    return _vectorised(_native.bond_radius,
+                       (liquid_bridge_radius, storage_time_h, t63_h, solubility))
+
+
+def normal_stiffness_per_area(youngs_modulus_pa, diameter_m):
+    """Equations (17)-(18): bond normal stiffness k_N = E / dp (N/m^3)."""
+    return _vectorised(_native.normal_stiffness_per_area, (youngs_modulus_pa, diameter_m))
+
+
+def shear_stiffness_per_area(youngs_modulus_pa, bond_radius_m):
+    """Equations (17), (19): bond shear stiffness k_T = E / (2 R_B) (N/m^3)."""
+    return _vectorised(_native.shear_stiffness_per_area, (youngs_modulus_pa, bond_radius_m))
+
+
+def _number(name, value):
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r} is not a number") from None
+
+
+class BondSizer:
+    """The bond model (2)-(14) for one bulk state, sized once; ``pair`` and
+    ``pairs`` size pairs at their gaps, as ``hygrobond bond`` (same keyword
+    names as its flags, same result keys as ``hygrobond bond --json``).
+
+    ``solubility`` (g/g) and ``temperature_c`` (urea, Table 3) exclude each
+    other; neither gives L = 1, equation (13). ``method`` is ``"cubic"``
+    (9)-(12) or ``"exact"`` (the exact toroid); ``validity`` ``"strict"`` or
+    ``"permissive"`` (out-of-validity inputs computed, flagged ``extrapolated``).
+    """
+
+    def __init__(self, *, saturation, porosity, storage_time_h, t63_h, contact_angle_deg=0.0,
+                 solubility=None, temperature_c=None, method="cubic", validity="strict"):
+        if solubility is not None and temperature_c is not None:
+            raise ValueError("solubility and temperature_c exclude each other: give one")
+        m = _choice("method", method, _METHODS)
+        v = _choice("validity", validity, _VALIDITIES)
+        source = 1 if temperature_c is not None else 0
+        self.saturation = _number("saturation", saturation)
+        self.porosity = _number("porosity", porosity)
+        self.storage_time_h = _number("storage_time_h", storage_time_h)
+        self.t63_h = _number("t63_h", t63_h)
+        self.contact_angle_deg = _number("contact_angle_deg", contact_angle_deg)
+        self.method, self.validity = method, validity
+        self._native = _native.NativeSizer(
+            self.saturation, self.porosity, self.contact_angle_deg, self.storage_time_h,
+            self.t63_h, 1.0 if solubility is None else _number("solubility", solubility),
+            0.0 if temperature_c is None else _number("temperature_c", temperature_c),
+            source, m, v)
+        (self.f_pk, self.mean_filling_angle_deg, self.rupture_gap_ratio, self.solubility,
+         self.crystallisation_progress, self.extrapolated) = self._native.info()
+
+    def _bulk(self):
+        return {
+            "saturation": self.saturation, "porosity": self.porosity,
+            "storage_time_h": self.storage_time_h, "t63_h": self.t63_h, "method": self.method,
+            "f_pk": self.f_pk, "mean_filling_angle_deg": self.mean_filling_angle_deg,
+            "rupture_gap_ratio": self.rupture_gap_ratio, "solubility": self.solubility,
+            "crystallisation_progress": self.crystallisation_progress,
+            "extrapolated": self.extrapolated, "validity": self.validity,
+        }
+
+    def pair(self, gap_ratio):
+        """One pair at gap a/dp (negative: overlap): the dict of
+        ``hygrobond bond --json`` (None past the rupture distance) plus
+        ``liquid_volume_over_dp3``."""
+        g = _number("gap_ratio", gap_ratio)
+        bridge, beta, r2, rb, vol = self._native.pair(g)
+        out = self._bulk()
+        out.update({
+            "gap_ratio": g, "bridge": bridge,
+            "filling_angle_deg": beta if bridge else None,
+            "liquid_bridge_radius_over_dp": r2 if bridge else None,
+            "bond_radius_over_dp": rb if bridge else None,
+            "liquid_volume_over_dp3": vol if bridge else None,
+        })
+        return out
+
+    def pairs(self, gap_ratios):
+        """Many pairs: the keys of ``pair``, the per-pair ones as arrays of the
+        shape of ``gap_ratios`` (NaN past the rupture distance, ``bridge`` a
+        bool array), the bulk ones as scalars."""
+        g = np.asarray(gap_ratios, dtype=np.float64)
+        bridge, beta, r2, rb, vol = _vectorised(self._native.pairs, (g,), bools=(0,))
+        beta, r2, rb, vol = _no_bridge_nan(np.asarray(bridge), beta, r2, rb, vol)
+        out = self._bulk()
+        out.update({"gap_ratio": g, "bridge": np.asarray(bridge), "filling_angle_deg": beta,
+                    "liquid_bridge_radius_over_dp": r2, "bond_radius_over_dp": rb,
+                    "liquid_volume_over_dp3": vol})
+        return out
+
+    def bond_radii(self, gap_ratios):
+        """Bond radii R_B/dp at gaps a/dp, 0 past the rupture distance: the
+        lean array call for a DEM code's bond creation."""
+        return _vectorised(self._native.bond_radii, (gap_ratios,))
+
+    def __repr__(self):
+        return (f"BondSizer(saturation={self.saturation!r}, porosity={self.porosity!r}, "
+                f"storage_time_h={self.storage_time_h!r}, t63_h={self.t63_h!r}, "
+                f"contact_angle_deg={self.contact_angle_deg!r}, method={self.method!r}, "
+                f"validity={self.validity!r})")

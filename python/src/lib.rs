@@ -1,0 +1,279 @@
+//! `hygrobond._native`: the kernel's operations over contiguous float64
+//! arrays of equal length (the Python layer broadcasts and reshapes). Every
+//! number comes from `hygrobond_c::api`, the layer under the C ABI, so C,
+//! C++ and Python run the same code. Errors raise `ValueError` with the
+//! parameter, its value, its valid range and the element's index.
+
+use hygrobond_c::api::{self, HbBondInputs, Sizer};
+use hygrobond_c::ApiError;
+use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+type Arr<'py> = PyReadonlyArray1<'py, f64>;
+type Out<'py> = Bound<'py, PyArray1<f64>>;
+
+fn value_error(e: ApiError, index: Option<usize>) -> PyErr {
+    match index {
+        Some(k) => PyValueError::new_err(format!("{e} (element {k})")),
+        None => PyValueError::new_err(e.to_string()),
+    }
+}
+
+/// Apply `f` elementwise to `N` equal-length arrays, giving `M` arrays;
+/// the loop runs without the GIL.
+fn map<'py, const N: usize, const M: usize>(
+    py: Python<'py>,
+    inputs: [&Arr<'py>; N],
+    f: impl Fn([f64; N]) -> Result<[f64; M], ApiError> + Send + Sync,
+) -> PyResult<[Out<'py>; M]> {
+    let mut slices: [&[f64]; N] = [&[]; N];
+    for (s, a) in slices.iter_mut().zip(inputs) {
+        *s = a.as_slice()?;
+    }
+    let n = slices.first().map_or(0, |s| s.len());
+    if slices.iter().any(|s| s.len() != n) {
+        return Err(PyValueError::new_err("arrays of different lengths"));
+    }
+    let result = py.detach(|| {
+        let mut outs: [Vec<f64>; M] = std::array::from_fn(|_| Vec::with_capacity(n));
+        for k in 0..n {
+            let args: [f64; N] = std::array::from_fn(|i| slices[i][k]);
+            let r = f(args).map_err(|e| (e, k))?;
+            for (o, v) in outs.iter_mut().zip(r) {
+                o.push(v);
+            }
+        }
+        Ok(outs)
+    });
+    let outs = result.map_err(|(e, k)| value_error(e, (n > 1).then_some(k)))?;
+    Ok(outs.map(|v| v.into_pyarray(py)))
+}
+
+fn flag(b: u32) -> f64 {
+    b as f64
+}
+
+/// Equations (2)-(4), (6)-(8): (mean_filling_angle_deg, f_pk, extrapolated).
+#[pyfunction]
+fn bulk_state<'py>(
+    py: Python<'py>,
+    s: Arr<'py>,
+    eps: Arr<'py>,
+    delta: Arr<'py>,
+    validity: u32,
+) -> PyResult<[Out<'py>; 3]> {
+    map(py, [&s, &eps, &delta], |[s, e, d]| {
+        let b = api::bulk_state(s, e, d, validity)?;
+        Ok([b.mean_filling_angle_deg, b.f_pk, flag(b.extrapolated)])
+    })
+}
+
+/// Exact toroid: (bridge, filling_angle_deg, r1, r2, volume, force).
+#[pyfunction]
+fn toroidal_bridge<'py>(
+    py: Python<'py>,
+    f_pk: Arr<'py>,
+    gap: Arr<'py>,
+    delta: Arr<'py>,
+) -> PyResult<[Out<'py>; 6]> {
+    map(py, [&f_pk, &gap, &delta], |[f, g, d]| {
+        let b = api::toroidal_bridge(f, g, d)?;
+        Ok([
+            flag(b.bridge),
+            b.filling_angle_deg,
+            b.r1_over_dp,
+            b.r2_over_dp,
+            b.volume_over_dp3,
+            b.force_over_pi_gamma_dp,
+        ])
+    })
+}
+
+/// Exact toroid's rupture: (gap_ratio, filling_angle_deg).
+#[pyfunction]
+fn toroidal_rupture<'py>(
+    py: Python<'py>,
+    f_pk: Arr<'py>,
+    delta: Arr<'py>,
+) -> PyResult<[Out<'py>; 2]> {
+    map(py, [&f_pk, &delta], |[f, d]| {
+        let r = api::toroidal_rupture(f, d)?;
+        Ok([r.gap_ratio, r.filling_angle_deg])
+    })
+}
+
+/// Equations (9)-(12): (bridge, filling_angle_deg, rupture_gap_ratio, extrapolated).
+#[pyfunction]
+fn cubic_filling_angle<'py>(
+    py: Python<'py>,
+    f_pk: Arr<'py>,
+    gap: Arr<'py>,
+    delta: Arr<'py>,
+    validity: u32,
+) -> PyResult<[Out<'py>; 4]> {
+    map(py, [&f_pk, &gap, &delta], |[f, g, d]| {
+        let c = api::cubic_filling_angle(f, g, d, validity)?;
+        Ok([
+            flag(c.bridge),
+            c.filling_angle_deg,
+            c.rupture_gap_ratio,
+            flag(c.extrapolated),
+        ])
+    })
+}
+
+/// Equations (6)-(7): (r1_over_dp, r2_over_dp).
+#[pyfunction]
+fn bridge_radii<'py>(
+    py: Python<'py>,
+    beta: Arr<'py>,
+    gap: Arr<'py>,
+    delta: Arr<'py>,
+) -> PyResult<[Out<'py>; 2]> {
+    map(py, [&beta, &gap, &delta], |[b, g, d]| {
+        let r = api::bridge_radii(b, g, d)?;
+        Ok([r.r1_over_dp, r.r2_over_dp])
+    })
+}
+
+/// One-output functions of one to four arrays, by name.
+macro_rules! unary {
+    ($name:ident, $f:path, $($a:ident),+) => {
+        #[pyfunction]
+        fn $name<'py>(py: Python<'py>, $($a: Arr<'py>),+) -> PyResult<Out<'py>> {
+            let [out] = map(py, [$(&$a),+], |[$($a),+]| Ok([$f($($a),+)?]))?;
+            Ok(out)
+        }
+    };
+}
+
+unary!(sorption_moisture_content, api::sorption_moisture_content, rh);
+unary!(saturation_from_moisture, api::saturation_from_moisture, x, eps, rho_p, rho_l);
+unary!(saturation_from_volumes, api::saturation_from_volumes, v_l, eps, v_t);
+unary!(moisture_content, api::moisture_content, m_l, m_dry);
+unary!(water_density, api::water_density, t);
+unary!(water_surface_tension, api::water_surface_tension, t);
+unary!(solubility, api::solubility, t);
+unary!(bond_radius, api::bond_radius, r2, t, t63, l);
+unary!(normal_stiffness_per_area, api::normal_stiffness_per_area, e, dp);
+unary!(shear_stiffness_per_area, api::shear_stiffness_per_area, e, rb);
+
+/// A bulk state sized once (equations (2), (6)-(8), (14)'s time factor).
+#[pyclass(frozen, module = "hygrobond._native")]
+struct NativeSizer {
+    sizer: Sizer,
+}
+
+#[pymethods]
+impl NativeSizer {
+    #[new]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        saturation: f64,
+        porosity: f64,
+        contact_angle_deg: f64,
+        storage_time_h: f64,
+        t63_h: f64,
+        solubility: f64,
+        temperature_c: f64,
+        solubility_source: u32,
+        method: u32,
+        validity: u32,
+    ) -> PyResult<Self> {
+        let inputs = HbBondInputs {
+            saturation,
+            porosity,
+            contact_angle_deg,
+            storage_time_h,
+            t63_h,
+            solubility,
+            temperature_c,
+            solubility_source,
+            method,
+            validity,
+        };
+        let sizer = Sizer::new(&inputs).map_err(|e| value_error(e, None))?;
+        Ok(Self { sizer })
+    }
+
+    /// (f_pk, mean_filling_angle_deg, rupture_gap_ratio, solubility,
+    /// crystallisation_progress, extrapolated)
+    fn info(&self) -> (f64, f64, f64, f64, f64, bool) {
+        let i = self.sizer.info;
+        (
+            i.f_pk,
+            i.mean_filling_angle_deg,
+            i.rupture_gap_ratio,
+            i.solubility,
+            i.crystallisation_progress,
+            i.extrapolated != 0,
+        )
+    }
+
+    /// One pair: (bridge, filling_angle_deg, liquid_bridge_radius_over_dp,
+    /// bond_radius_over_dp, liquid_volume_over_dp3).
+    fn pair(&self, gap_ratio: f64) -> PyResult<(bool, f64, f64, f64, f64)> {
+        let p = self
+            .sizer
+            .pair(gap_ratio)
+            .map_err(|e| value_error(e, None))?;
+        Ok((
+            p.bridge != 0,
+            p.filling_angle_deg,
+            p.liquid_bridge_radius_over_dp,
+            p.bond_radius_over_dp,
+            p.liquid_volume_over_dp3,
+        ))
+    }
+
+    /// The pairs of an array of gaps, as five arrays (bridge as 0/1).
+    fn pairs<'py>(&self, py: Python<'py>, gaps: Arr<'py>) -> PyResult<[Out<'py>; 5]> {
+        let s = self.sizer;
+        map(py, [&gaps], move |[g]| {
+            let p = s.pair(g)?;
+            Ok([
+                flag(p.bridge),
+                p.filling_angle_deg,
+                p.liquid_bridge_radius_over_dp,
+                p.bond_radius_over_dp,
+                p.liquid_volume_over_dp3,
+            ])
+        })
+    }
+
+    /// Bond radii R_B/dp of an array of gaps (0 past the rupture distance).
+    fn bond_radii<'py>(&self, py: Python<'py>, gaps: Arr<'py>) -> PyResult<Out<'py>> {
+        let s = self.sizer;
+        let [out] = map(py, [&gaps], move |[g]| Ok([s.pair(g)?.bond_radius_over_dp]))?;
+        Ok(out)
+    }
+}
+
+/// `MAJOR << 16 | MINOR << 8 | PATCH` of the C ABI underneath.
+#[pyfunction]
+fn abi_version() -> u32 {
+    hygrobond_c::hb_abi_version()
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<NativeSizer>()?;
+    m.add_function(wrap_pyfunction!(abi_version, m)?)?;
+    m.add_function(wrap_pyfunction!(bulk_state, m)?)?;
+    m.add_function(wrap_pyfunction!(toroidal_bridge, m)?)?;
+    m.add_function(wrap_pyfunction!(toroidal_rupture, m)?)?;
+    m.add_function(wrap_pyfunction!(cubic_filling_angle, m)?)?;
+    m.add_function(wrap_pyfunction!(bridge_radii, m)?)?;
+    m.add_function(wrap_pyfunction!(sorption_moisture_content, m)?)?;
+    m.add_function(wrap_pyfunction!(saturation_from_moisture, m)?)?;
+    m.add_function(wrap_pyfunction!(saturation_from_volumes, m)?)?;
+    m.add_function(wrap_pyfunction!(moisture_content, m)?)?;
+    m.add_function(wrap_pyfunction!(water_density, m)?)?;
+    m.add_function(wrap_pyfunction!(water_surface_tension, m)?)?;
+    m.add_function(wrap_pyfunction!(solubility, m)?)?;
+    m.add_function(wrap_pyfunction!(bond_radius, m)?)?;
+    m.add_function(wrap_pyfunction!(normal_stiffness_per_area, m)?)?;
+    m.add_function(wrap_pyfunction!(shear_stiffness_per_area, m)?)?;
+    Ok(())
+}
