@@ -252,11 +252,19 @@ typedef struct HbRupture {
 } HbRupture;
 
 /**
- * The cubic's filling angle at a gap; `bridge` 0 past its rupture distance.
+ * The cubic's filling angle at a gap; `bridge` 0 (and the angle and radius
+ * 0) past its rupture distance.
  */
 typedef struct HbCubicRoot {
   uint32_t bridge;
   double filling_angle_deg;
+  /**
+   * Neck radius R2/dp (7) at the cubic's filling angle and the gap.
+   */
+  double r2_over_dp;
+  /**
+   * The cubic's own rupture distance a/dp.
+   */
   double rupture_gap_ratio;
   uint32_t extrapolated;
 } HbCubicRoot;

@@ -250,12 +250,16 @@ pub fn toroidal_rupture(f_pk: f64, contact_angle_deg: f64) -> Result<HbRupture, 
     })
 }
 
-/// The cubic's filling angle at a gap; `bridge` 0 past its rupture distance.
+/// The cubic's filling angle at a gap; `bridge` 0 (and the angle and radius
+/// 0) past its rupture distance.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HbCubicRoot {
     pub bridge: u32,
     pub filling_angle_deg: f64,
+    /// Neck radius R2/dp (7) at the cubic's filling angle and the gap.
+    pub r2_over_dp: f64,
+    /// The cubic's own rupture distance a/dp.
     pub rupture_gap_ratio: f64,
     pub extrapolated: u32,
 }
@@ -270,9 +274,14 @@ pub fn cubic_filling_angle(
     let policy = validity(validity_code)?;
     let delta = contact_angle(contact_angle_deg)?;
     let c = cubic::filling_angle(f_pk, gap_ratio, delta, policy)?;
+    let r2 = match c.value.filling_angle_rad {
+        Some(b) => capillary::radii(b, gap_ratio, delta)?.r2,
+        None => 0.0,
+    };
     Ok(HbCubicRoot {
         bridge: c.value.filling_angle_rad.is_some() as u32,
         filling_angle_deg: c.value.filling_angle_rad.map_or(0.0, f64::to_degrees),
+        r2_over_dp: r2,
         rupture_gap_ratio: c.value.rupture_gap_ratio,
         extrapolated: c.extrapolated as u32,
     })

@@ -63,7 +63,11 @@ impl Numbers for HbRupture {
 }
 impl Numbers for HbCubicRoot {
     fn numbers(&self) -> Vec<f64> {
-        vec![self.filling_angle_deg, self.rupture_gap_ratio]
+        vec![
+            self.filling_angle_deg,
+            self.r2_over_dp,
+            self.rupture_gap_ratio,
+        ]
     }
 }
 impl Numbers for HbRadii {

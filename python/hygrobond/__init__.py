@@ -116,15 +116,17 @@ def toroidal_rupture(f_pk, contact_angle_deg=0.0):
 def cubic_filling_angle(f_pk, gap_ratio, contact_angle_deg=0.0, validity="strict"):
     """Filling angle on the stable branch of the cubic (9)-(12) at F_pK and a/dp.
 
-    Keys: ``bridge_cubic``, ``beta_cubic_deg`` (None/NaN past the cubic's
-    rupture), ``rupture_gap_ratio_cubic``, ``extrapolated``.
+    Keys as ``hygrobond bridge --gap-ratio``: ``bridge_cubic``,
+    ``beta_cubic_deg`` and ``r2_over_dp_cubic`` (neck radius (7) there; both
+    None/NaN past the cubic's rupture), ``rupture_gap_ratio_cubic``,
+    ``extrapolated``.
     """
     v = _choice("validity", validity, _VALIDITIES)
-    b, beta, rup, ex = _vectorised(_native.cubic_filling_angle,
-                                   (f_pk, gap_ratio, contact_angle_deg), (v,), bools=(0, 3))
-    (beta,) = _no_bridge_nan(b, beta)
-    return {"bridge_cubic": b, "beta_cubic_deg": beta, "rupture_gap_ratio_cubic": rup,
-            "extrapolated": ex}
+    b, beta, r2, rup, ex = _vectorised(_native.cubic_filling_angle,
+                                       (f_pk, gap_ratio, contact_angle_deg), (v,), bools=(0, 4))
+    beta, r2 = _no_bridge_nan(b, beta, r2)
+    return {"bridge_cubic": b, "beta_cubic_deg": beta, "r2_over_dp_cubic": r2,
+            "rupture_gap_ratio_cubic": rup, "extrapolated": ex}
 
 
 def bridge_radii(filling_angle_deg, gap_ratio, contact_angle_deg=0.0):

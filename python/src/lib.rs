@@ -103,7 +103,7 @@ fn toroidal_rupture<'py>(
     })
 }
 
-/// Equations (9)-(12): (bridge, filling_angle_deg, rupture_gap_ratio, extrapolated).
+/// Equations (9)-(12): (bridge, filling_angle_deg, r2_over_dp, rupture_gap_ratio, extrapolated).
 #[pyfunction]
 fn cubic_filling_angle<'py>(
     py: Python<'py>,
@@ -111,12 +111,13 @@ fn cubic_filling_angle<'py>(
     gap: Arr<'py>,
     delta: Arr<'py>,
     validity: u32,
-) -> PyResult<[Out<'py>; 4]> {
+) -> PyResult<[Out<'py>; 5]> {
     map(py, [&f_pk, &gap, &delta], |[f, g, d]| {
         let c = api::cubic_filling_angle(f, g, d, validity)?;
         Ok([
             flag(c.bridge),
             c.filling_angle_deg,
+            c.r2_over_dp,
             c.rupture_gap_ratio,
             flag(c.extrapolated),
         ])
@@ -148,16 +149,43 @@ macro_rules! unary {
     };
 }
 
-unary!(sorption_moisture_content, api::sorption_moisture_content, rh);
-unary!(saturation_from_moisture, api::saturation_from_moisture, x, eps, rho_p, rho_l);
-unary!(saturation_from_volumes, api::saturation_from_volumes, v_l, eps, v_t);
+unary!(
+    sorption_moisture_content,
+    api::sorption_moisture_content,
+    rh
+);
+unary!(
+    saturation_from_moisture,
+    api::saturation_from_moisture,
+    x,
+    eps,
+    rho_p,
+    rho_l
+);
+unary!(
+    saturation_from_volumes,
+    api::saturation_from_volumes,
+    v_l,
+    eps,
+    v_t
+);
 unary!(moisture_content, api::moisture_content, m_l, m_dry);
 unary!(water_density, api::water_density, t);
 unary!(water_surface_tension, api::water_surface_tension, t);
 unary!(solubility, api::solubility, t);
 unary!(bond_radius, api::bond_radius, r2, t, t63, l);
-unary!(normal_stiffness_per_area, api::normal_stiffness_per_area, e, dp);
-unary!(shear_stiffness_per_area, api::shear_stiffness_per_area, e, rb);
+unary!(
+    normal_stiffness_per_area,
+    api::normal_stiffness_per_area,
+    e,
+    dp
+);
+unary!(
+    shear_stiffness_per_area,
+    api::shear_stiffness_per_area,
+    e,
+    rb
+);
 
 /// A bulk state sized once (equations (2), (6)-(8), (14)'s time factor).
 #[pyclass(frozen, module = "hygrobond._native")]
