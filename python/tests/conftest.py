@@ -1,6 +1,7 @@
 """Shared fixtures: the repository root, the `hygrobond` binary and the reference CSVs."""
 
 import csv
+import functools
 import os
 import pathlib
 import subprocess
@@ -40,11 +41,13 @@ def run_cli(command, *args):
 
 
 def reference_rows(name):
-    """Rows of reference-data/NAME as dicts of floats."""
+    """Rows of reference-data/NAME as dicts of floats (NaN for an empty cell)."""
     with open(ROOT / "reference-data" / name, newline="") as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+        return [{k: float(v) if v != "" else float("nan") for k, v in row.items()}
+                for row in csv.DictReader(f)]
 
 
+@functools.lru_cache(maxsize=None)
 def manifest_tolerance(name):
     """(rtol, atol) with which `hygrobond reference regenerate` compares NAME."""
     import tomllib
