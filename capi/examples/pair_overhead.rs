@@ -1,0 +1,90 @@
+//! Per-pair cost of the C ABI against the Rust call, measured interleaved
+//! (blocks of 1000 calls each, alternating, 300 rounds) so that both see the
+//! same machine load; prints the minimum and the median block per call.
+//! A companion of `cargo bench -p hygrobond-capi --bench pair` for a shared,
+//! busy machine, where criterion's means drift with the load.
+//!
+//! `cargo run --release -p hygrobond-capi --example pair_overhead`
+
+use hygrobond_c::*;
+use hygrobond_kernel::sizing::{BondInputs, BondSizer, FillingAngleMethod};
+use hygrobond_kernel::Validity;
+use std::hint::black_box;
+use std::time::Instant;
+
+fn main() {
+    for (name, m, method) in [
+        ("cubic", HB_METHOD_CUBIC, FillingAngleMethod::Cubic),
+        ("exact", HB_METHOD_EXACT, FillingAngleMethod::ExactToroidal),
+    ] {
+        let rust = BondSizer::new(
+            BondInputs {
+                saturation: 0.3,
+                porosity: 0.46,
+                contact_angle_rad: 0.0,
+                storage_time_h: 12.0,
+                t63_h: 12.0,
+                solubility: 1.0,
+                method,
+            },
+            Validity::Strict,
+        )
+        .expect("valid state");
+        let inputs = HbBondInputs {
+            saturation: 0.3,
+            porosity: 0.46,
+            contact_angle_deg: 0.0,
+            storage_time_h: 12.0,
+            t63_h: 12.0,
+            solubility: 1.0,
+            temperature_c: 0.0,
+            solubility_source: HB_SOLUBILITY_GIVEN,
+            method: m,
+            validity: HB_VALIDITY_STRICT,
+        };
+        let mut sizer = std::ptr::null_mut();
+        // SAFETY: valid pointers to locals.
+        assert_eq!(
+            unsafe { hb_bond_sizer_new(&inputs, &mut sizer, std::ptr::null_mut()) },
+            HB_OK
+        );
+        let gaps: Vec<f64> = (0..64)
+            .map(|i| -0.005 + (0.9 * rust.rupture_gap_ratio + 0.005) * i as f64 / 63.0)
+            .collect();
+        const BLOCK: usize = 1000;
+        let (mut t_rust, mut t_c) = (Vec::new(), Vec::new());
+        for _ in 0..300 {
+            let t0 = Instant::now();
+            for k in 0..BLOCK {
+                black_box(rust.pair(black_box(gaps[k & 63])).unwrap());
+            }
+            t_rust.push(t0.elapsed().as_secs_f64() / BLOCK as f64);
+            let t0 = Instant::now();
+            let mut out = HbPairBond::default();
+            for k in 0..BLOCK {
+                let s = unsafe {
+                    hb_bond_sizer_pair(
+                        sizer,
+                        black_box(gaps[k & 63]),
+                        &mut out,
+                        std::ptr::null_mut(),
+                    )
+                };
+                black_box((s, out));
+            }
+            t_c.push(t0.elapsed().as_secs_f64() / BLOCK as f64);
+        }
+        unsafe { hb_bond_sizer_free(sizer) };
+        let stats = |v: &mut Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            (v[0] * 1e9, v[v.len() / 2] * 1e9)
+        };
+        let (rmin, rmed) = stats(&mut t_rust);
+        let (cmin, cmed) = stats(&mut t_c);
+        println!(
+            "{name}: rust min {rmin:.1} ns median {rmed:.1} ns | C ABI min {cmin:.1} ns median {cmed:.1} ns | C/Rust min {:.3} median {:.3}",
+            cmin / rmin,
+            cmed / rmed
+        );
+    }
+}
