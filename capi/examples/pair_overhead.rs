@@ -5,6 +5,10 @@
 //! busy machine, where criterion's means drift with the load.
 //!
 //! `cargo run --release -p hygrobond-capi --example pair_overhead`
+//!
+//! With `--array`: only the Rust loop over 1e6 gaps (cubic), the minimum of
+//! 5 runs, printed as `rust_array_1e6_s <seconds>` (read by
+//! python/benchmarks/array_vs_loop.py, which times the Python calls beside it).
 
 use hygrobond_c::*;
 use hygrobond_kernel::sizing::{BondInputs, BondSizer, FillingAngleMethod};
@@ -12,7 +16,46 @@ use hygrobond_kernel::Validity;
 use std::hint::black_box;
 use std::time::Instant;
 
+/// The gaps of the benchmarks: 64 values from -0.005 dp to 90 % of rupture, cycled.
+fn gaps(rupture: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| -0.005 + (0.9 * rupture + 0.005) * (i % 64) as f64 / 63.0)
+        .collect()
+}
+
+fn rust_array_loop() {
+    let rust = BondSizer::new(
+        BondInputs {
+            saturation: 0.3,
+            porosity: 0.46,
+            contact_angle_rad: 0.0,
+            storage_time_h: 12.0,
+            t63_h: 12.0,
+            solubility: 1.0,
+            method: FillingAngleMethod::Cubic,
+        },
+        Validity::Strict,
+    )
+    .expect("valid state");
+    let g = gaps(rust.rupture_gap_ratio, 1_000_000);
+    let mut out = vec![0.0; g.len()];
+    let mut best = f64::INFINITY;
+    for _ in 0..5 {
+        let t0 = Instant::now();
+        for (o, &x) in out.iter_mut().zip(&g) {
+            *o = rust.pair(x).unwrap().map_or(0.0, |p| p.bond_radius_over_dp);
+        }
+        black_box(&out);
+        best = best.min(t0.elapsed().as_secs_f64());
+    }
+    println!("rust_array_1e6_s {best}");
+}
+
 fn main() {
+    if std::env::args().any(|a| a == "--array") {
+        rust_array_loop();
+        return;
+    }
     for (name, m, method) in [
         ("cubic", HB_METHOD_CUBIC, FillingAngleMethod::Cubic),
         ("exact", HB_METHOD_EXACT, FillingAngleMethod::ExactToroidal),
@@ -48,9 +91,7 @@ fn main() {
             unsafe { hb_bond_sizer_new(&inputs, &mut sizer, std::ptr::null_mut()) },
             HB_OK
         );
-        let gaps: Vec<f64> = (0..64)
-            .map(|i| -0.005 + (0.9 * rust.rupture_gap_ratio + 0.005) * i as f64 / 63.0)
-            .collect();
+        let gaps = gaps(rust.rupture_gap_ratio, 64);
         const BLOCK: usize = 1000;
         let (mut t_rust, mut t_c) = (Vec::new(), Vec::new());
         for _ in 0..300 {

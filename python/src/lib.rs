@@ -35,6 +35,8 @@ fn map<'py, const N: usize, const M: usize>(
     if slices.iter().any(|s| s.len() != n) {
         return Err(PyValueError::new_err("arrays of different lengths"));
     }
+    // `k` indexes all N slices at once, which an iterator over one of them would not.
+    #[allow(clippy::needless_range_loop)]
     let result = py.detach(|| {
         let mut outs: [Vec<f64>; M] = std::array::from_fn(|_| Vec::with_capacity(n));
         for k in 0..n {
