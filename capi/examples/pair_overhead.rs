@@ -7,12 +7,12 @@
 //! `cargo run --release -p hygrobond-capi --example pair_overhead`
 //!
 //! With `--array`: only the Rust loop over 1e6 gaps (cubic), the minimum of
-//! 5 runs, printed as `rust_array_1e6_s <seconds>` (read by
+//! 5 runs, printed as `rust_array_1e6_s <full pair s> <bond radius only s>` (read by
 //! python/benchmarks/array_vs_loop.py, which times the Python calls beside it).
 
 use hygrobond_c::*;
 use hygrobond_kernel::sizing::{BondInputs, BondSizer, FillingAngleMethod};
-use hygrobond_kernel::Validity;
+use hygrobond_kernel::{capillary, Validity};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -39,16 +39,27 @@ fn rust_array_loop() {
     .expect("valid state");
     let g = gaps(rust.rupture_gap_ratio, 1_000_000);
     let mut out = vec![0.0; g.len()];
-    let mut best = f64::INFINITY;
+    // The full pair (as BondSizer::pair), and the bond radius alone (filling
+    // angle and (7), the work of hb_bond_sizer_bond_radii).
+    let (mut full, mut lean) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..5 {
         let t0 = Instant::now();
         for (o, &x) in out.iter_mut().zip(&g) {
             *o = rust.pair(x).unwrap().map_or(0.0, |p| p.bond_radius_over_dp);
         }
         black_box(&out);
-        best = best.min(t0.elapsed().as_secs_f64());
+        full = full.min(t0.elapsed().as_secs_f64());
+        let t0 = Instant::now();
+        for (o, &x) in out.iter_mut().zip(&g) {
+            *o = match rust.filling_angle(x).unwrap() {
+                Some(b) => rust.radius_factor * capillary::radii(b, x, 0.0).unwrap().r2,
+                None => 0.0,
+            };
+        }
+        black_box(&out);
+        lean = lean.min(t0.elapsed().as_secs_f64());
     }
-    println!("rust_array_1e6_s {best}");
+    println!("rust_array_1e6_s {full} {lean}");
 }
 
 fn main() {

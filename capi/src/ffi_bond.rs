@@ -163,7 +163,7 @@ pub unsafe extern "C" fn hb_bond_sizer_bond_radii(
     err: *mut HbError,
 ) -> HbStatus {
     array_call(sizer, gap_ratios, n, bond_radius_over_dp, err, |s, g| {
-        Ok(s.pair(g)?.bond_radius_over_dp)
+        s.bond_radius(g)
     })
 }
 

@@ -9,8 +9,8 @@ minimum of several runs (the machine may be shared):
   array   BondSizer.bond_radii(gaps) on the 1e6 gaps, and BondSizer.pairs(gaps)
   loop    a Python loop of BondSizer.pair(g) (the scalar call, a dict per pair) over the first
           1e5 gaps, per gap; also a loop of the lighter scalar bond_radii(g)
-  rust    with --rust BIN: BIN --array, the Rust loop over the same 1e6 gaps (minimum of 5),
-          run between the Python timings
+  rust    with --rust BIN: BIN --array, the Rust loops over the same 1e6 gaps (minimum of 5):
+          BondSizer::pair, and the bond radius alone (the work of bond_radii)
 
 Prints the per-gap times and the ratios; nothing is asserted (benchmarks, not tests).
 """
@@ -45,7 +45,7 @@ def main():
     if "--rust" in sys.argv:
         binary = sys.argv[sys.argv.index("--rust") + 1]
         out = subprocess.run([binary, "--array"], check=True, capture_output=True, text=True).stdout
-        t_rust = float(out.split()[1])
+        t_rust, t_rust_lean = (float(x) for x in out.split()[1:3])
     ns = 1e9 / len(gaps)
     print(f"hygrobond {hygrobond.ABI_VERSION}, numpy {np.__version__}, Python {sys.version.split()[0]}")
     print(f"array  bond_radii(1e6 gaps)           {t_array:.4f} s  {t_array * ns:8.1f} ns/gap")
@@ -55,8 +55,10 @@ def main():
     print(f"loop   bond_radii(g) scalar (1e5)     {t_loop_light:.4f} s  {t_loop_light * ns:8.1f} ns/gap"
           f"  -> array call {t_loop_light / t_array:.0f}x faster")
     if t_rust is not None:
-        print(f"rust   loop over 1e6 gaps             {t_rust:.4f} s  {t_rust * ns:8.1f} ns/gap"
-              f"  -> Python array call / Rust loop = {t_array / t_rust:.2f}")
+        print(f"rust   loop of BondSizer::pair (1e6)  {t_rust:.4f} s  {t_rust * ns:8.1f} ns/gap"
+              f"  -> Python bond_radii / Rust = {t_array / t_rust:.2f}, pairs / Rust = {t_pairs / t_rust:.2f}")
+        print(f"rust   loop, bond radius only (1e6)   {t_rust_lean:.4f} s  {t_rust_lean * ns:8.1f} ns/gap"
+              f"  -> Python bond_radii / Rust = {t_array / t_rust_lean:.2f}")
 
 
 if __name__ == "__main__":

@@ -275,7 +275,7 @@ impl NativeSizer {
     /// Bond radii R_B/dp of an array of gaps (0 past the rupture distance).
     fn bond_radii<'py>(&self, py: Python<'py>, gaps: Arr<'py>) -> PyResult<Out<'py>> {
         let s = self.sizer;
-        let [out] = map(py, [&gaps], move |[g]| Ok([s.pair(g)?.bond_radius_over_dp]))?;
+        let [out] = map(py, [&gaps], move |[g]| Ok([s.bond_radius(g)?]))?;
         Ok(out)
     }
 }
