@@ -10,8 +10,8 @@ import pytest
 import hygrobond
 from hypothesis import given, settings, strategies as st
 
-settings.register_profile("api", max_examples=200, deadline=None)
-settings.load_profile("api")
+# Per test, not a global profile (profiles loaded by two modules override each other).
+SETTINGS = settings(max_examples=200, deadline=None)
 
 any_float = st.floats(allow_nan=True, allow_infinity=True)
 DEFAULT = dict(saturation=0.3, porosity=0.46, storage_time_h=12.0, t63_h=12.0)
@@ -31,6 +31,7 @@ def test_scalars_give_python_scalars_and_arrays_broadcast():
     assert hygrobond.solubility(np.int64(20)) == 1.07
 
 
+@SETTINGS
 @given(st.lists(st.floats(-0.01, 0.3), min_size=1, max_size=50),
        st.sampled_from(["cubic", "exact"]))
 def test_pairs_and_bond_radii_are_the_scalar_pair(gaps, method):
@@ -91,6 +92,7 @@ def finite_or_value_error(f, *args):
     return True
 
 
+@SETTINGS
 @given(any_float, any_float, any_float, any_float)
 def test_any_float_input_gives_a_finite_result_or_value_error(a, b, c, d):
     for f, n in [(hygrobond.bulk_state, 3), (hygrobond.toroidal_bridge, 3),
@@ -109,6 +111,7 @@ def test_any_float_input_gives_a_finite_result_or_value_error(a, b, c, d):
     finite_or_value_error(sizer.pair, a)
 
 
+@SETTINGS
 @given(st.floats(0.05, 0.3), st.floats(0.3, 0.45), st.floats(-0.005, 0.1),
        st.floats(0.0, 100.0), st.floats(0.0, 100.0), st.floats(0.5, 24.0))
 def test_bond_radius_grows_with_storage_time_towards_l_r2(s, eps, g, t1, t2, t63):

@@ -9,8 +9,8 @@ from hypothesis import given, settings, strategies as st
 
 from conftest import run_cli
 
-settings.register_profile("cli", max_examples=60, deadline=None)
-settings.load_profile("cli")
+# Per test, not a global profile (profiles loaded by two modules override each other).
+SETTINGS = settings(max_examples=60, deadline=None)
 
 saturation = st.floats(0.05, 0.3)
 porosity = st.floats(0.3, 0.5)
@@ -24,6 +24,7 @@ def same(a, b):
     return a == b and type(a) is type(b)
 
 
+@SETTINGS
 @given(saturation, porosity, gap, st.floats(0.0, 48.0), st.floats(0.5, 24.0),
        st.sampled_from(["cubic", "exact"]), st.floats(0.0, 40.0),
        st.one_of(st.none(), st.floats(0.3, 8.0)), st.one_of(st.none(), st.floats(0.0, 100.0)))
@@ -58,6 +59,7 @@ def test_bond_sizer_pair_is_the_cli_bond(s, eps, g, t, t63, method, delta, sol, 
         assert all(same(float(x), v) if v is not None else math.isnan(x) for x in arrays[key])
 
 
+@SETTINGS
 @given(saturation, porosity, gap, st.sampled_from([0.0, 0.0, 5.0, 30.0]))
 def test_bridge_functions_are_the_cli_bridge(s, eps, g, delta):
     permissive = delta > 0.0  # the cubic is valid at delta = 0 only
@@ -83,6 +85,7 @@ def test_bridge_functions_are_the_cli_bridge(s, eps, g, delta):
         assert same(got[key], want[key]), (key, got[key], want[key])
 
 
+@SETTINGS
 @given(st.floats(12.0, 97.0), st.floats(0.3, 0.6), st.floats(1000.0, 2000.0))
 def test_moisture_functions_are_the_cli_moisture(rh, eps, rho_p):
     want = run_cli("moisture", "--relative-humidity-pct", repr(rh), "--porosity", repr(eps),
