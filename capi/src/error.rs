@@ -25,7 +25,7 @@ const DEG: f64 = 180.0 / core::f64::consts::PI;
 
 /// The one place that reads the kernel's parameter name.
 pub fn param_name(e: &KernelError) -> &'static str {
-    e.parameter
+    e.param.name()
 }
 
 /// A rejected input, in the names and units of this API.
