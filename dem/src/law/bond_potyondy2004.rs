@@ -9,14 +9,19 @@
 //! `M_t += k_T J dtheta_n`, `M_b += k_N I dtheta_s`, where `du_n`, `du_s` are
 //! the normal (opening) and tangential displacement increments at the bond
 //! and `dtheta = (omega_j - omega_i) dt` split along and across `n`. Stored
-//! shear force and moments follow the rotation of the normal.
+//! shear force and moments turn with the pair before the increment, as in
+//! PFC (Potyondy & Cundall 2004) and YADE's `ScGeom::rotate`: first by the
+//! pair's mean spin about the old normal, `dt n_old . (omega_i + omega_j)/2`,
+//! then by the smallest rotation that takes the old normal onto the new one
+//! (both exact rotations, so a rigid rotation of a loaded pair leaves its
+//! forces unchanged in the pair's frame: `dem/tests/bond_objectivity.rs`).
 //! It breaks for good when
 //! `sigma = F_n/A + |M_b| R_B/I > sigma_max` (tensile break) or
 //! `tau = |F_s|/A + |M_t| R_B/J > tau_max` (shear break), the tensile
 //! criterion tested first.
 
 use super::geometry::{BondEvent, BondGeometry, PairOutput};
-use crate::math::{rotate_onto_plane, Vec3};
+use crate::math::{rotate_about, rotate_between, rotate_onto_plane, Vec3};
 use crate::state::{Bond, BondState};
 
 /// Normal and shear stress of a bond (Pa): `(sigma, tau)`.
@@ -39,11 +44,17 @@ pub fn apply(
     }
     let n = g.normal;
     let (a_i, a_j) = (g.r_i - 0.5 * g.overlap, g.r_j - 0.5 * g.overlap);
-    // Carry stored vectors with the rotating normal.
+    // Turn the stored vectors with the pair: its mean spin about the old
+    // normal, then the tilt of the normal; the projection only removes the
+    // rounding that would carry them off the bond plane.
     if b.normal != Vec3::zeros() {
-        b.shear_force = rotate_onto_plane(b.shear_force, &n);
-        b.bend_moment = rotate_onto_plane(b.bend_moment, &n);
-        b.twist_moment = n * b.twist_moment.dot(&b.normal);
+        let old = b.normal;
+        let spin = 0.5 * g.dt * old.dot(&(g.omega_i + g.omega_j));
+        let turn =
+            |v: Vec3| rotate_onto_plane(rotate_between(rotate_about(v, &old, spin), &old, &n), &n);
+        b.shear_force = turn(b.shear_force);
+        b.bend_moment = turn(b.bend_moment);
+        b.twist_moment = n * b.twist_moment.dot(&old);
     }
     b.normal = n;
     let (area, inertia, polar) = (b.area(), b.second_moment(), b.polar_moment());
