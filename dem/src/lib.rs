@@ -11,7 +11,7 @@
 //!    (particles, materials, walls, the contact store, bonds, [`state::Reindex`]);
 //! 1. [`law`]: the contact and bond laws, one file per law;
 //! 2. [`step`]: the time step, [`step::step`]`(&mut World, &StepParams, &mut
-//!    StepWorkspace)`; its order is documented once, in [`step`];
+//!    StepWorkspace)`; its order is described once, in ARCHITECTURE.md;
 //! 3. [`error`], [`config`]: typed errors and the typed configuration;
 //! 4. [`bonding`]: the bond of one pair at `t_create`, through the kernel;
 //! 5. [`experiment`] (the compression test, its checkpoint, the fill) and

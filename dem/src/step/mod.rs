@@ -1,49 +1,10 @@
 //! Layer 2: the time step. [`step`] advances a [`World`] by one step under
 //! the caller's [`StepParams`], with the caller's [`StepWorkspace`].
 //!
-//! # The step, top to bottom
-//!
-//! This is the only description of the step order; docs/dem.md and the
-//! crate documentation link here.
-//!
-//! 1. **Space-filling-curve sort** (every `sort_every` steps, and at step
-//!    0): particles re-ordered along a Morton curve of the neighbour cells
-//!    ([`curve`]), their contacts, wall contacts and bonds with them (every
-//!    store implements [`crate::state::Reindex`]). Forces the next rebuild.
-//! 2. **Workspace**: if the world's generation changed (particles added,
-//!    removed or re-ordered, bonds set), the workspace rebuilds the pair
-//!    coefficients, the bond set (constants, slots, adjacency) and the links.
-//! 3. **Neighbour search** ([`neighbour`]): a cell list (cells of
-//!    `2 r_max + skin`) rebuilds the Verlet list of pairs within
-//!    `r_i + r_j + skin` when some particle has moved more than half the
-//!    skin. The list is sorted by `(i, j)`; contact histories are carried
-//!    to the new list by a merge; the bond set re-links its bonds.
-//! 4. **Contact forces**: each candidate pair on its own
-//!    ([`interactions::SphereContacts`]; pairs whose bond replaces the
-//!    contact, as in the YADE law, and pairs beyond reach by their squared
-//!    distance are skipped before any square root), summed by
-//!    [`accumulate::accumulate`]: on one thread each result is added to its
-//!    two particles at once; on the pool each pair writes its own slot and
-//!    a deterministic per-particle gather ([`gather`]) adds them in list
-//!    order, the same order: bit-identical for any number of threads
-//!    (tested, `dem/tests/memory_order.rs`).
-//! 5. **Bond forces**: the same, per bond ([`bond_set::BondSet`]); then the
-//!    break events are counted and the pairs of ended YADE bonds released.
-//! 6. **Wall forces**, per particle and wall; each wall sums its reactions
-//!    in particle order.
-//! 7. **Integration** ([`integrate`]): leap-frog (velocities at half steps),
-//!    gravity, optional local (non-viscous) damping
-//!    `a_k *= 1 - alpha sign(a_k (v_k + a_k dt/2))` on every translational
-//!    and rotational component (YADE's form). Orientations (unit
-//!    quaternions) are integrated only with `track_orientation`: no force
-//!    law and no output reads them (as in LIGGGHTS' `atom_style sphere`),
-//!    and the update costs a `sincos` per particle, about a fifth of a
-//!    YADE-comparable crush step. Tracking them changes no other number
-//!    (tested).
-//! 8. **Walls move**: fixed, prescribed velocity, or servo to a target force.
-//!
-//! Once warmed up, the step allocates nothing (`dem/tests/no_alloc_loop.rs`);
-//! the curve sort allocates its permutation.
+//! The order of the stages below (sort, workspace, neighbour search,
+//! contact forces, bond forces, wall forces, integration, walls move) is
+//! described once, in ARCHITECTURE.md at the repository root ("One time
+//! step"); the numbered comments in [`step`] follow it.
 
 pub mod accumulate;
 pub mod bond_set;
