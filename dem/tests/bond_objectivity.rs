@@ -173,23 +173,13 @@ fn a_quarter_turn_across_the_bond_carries_the_bond_forces() {
 
 #[test]
 fn a_bond_at_rest_is_unchanged() {
-    // Limit case: no motion, no rotation, no increment; only the
-    // projection onto the bond plane rounds (a few ulps over 10 steps).
+    // Limit case: no motion, no rotation, no increment: bit for bit (a
+    // zero spin and a zero tilt are the identity exactly).
     let n0 = Vec3::new(0.0, 0.6, 0.8);
     let mut b = loaded_bond(n0);
     let start = b;
     for _ in 0..10 {
         apply(&mut b, &at_rest(n0), 1e12, 1e12);
     }
-    for (now, then) in [
-        (b.shear_force, start.shear_force),
-        (b.bend_moment, start.bend_moment),
-        (b.twist_moment, start.twist_moment),
-    ] {
-        assert!(
-            (now - then).norm() <= 1e-14 * then.norm(),
-            "{now:?} vs {then:?}"
-        );
-    }
-    assert_eq!(b.normal_force, start.normal_force);
+    assert_eq!(b, start);
 }

@@ -13,7 +13,7 @@
 //! PFC (Potyondy & Cundall 2004) and YADE's `ScGeom::rotate`: first by the
 //! pair's mean spin about the old normal, `dt n_old . (omega_i + omega_j)/2`,
 //! then by the smallest rotation that takes the old normal onto the new one
-//! (both exact rotations, so a rigid rotation of a loaded pair leaves its
+//! (both exact rotations, `math::Turn`, so a rigid rotation of a loaded pair leaves its
 //! forces unchanged in the pair's frame: `dem/tests/bond_objectivity.rs`).
 //! It breaks for good when
 //! `sigma = F_n/A + |M_b| R_B/I > sigma_max` (tensile break) or
@@ -21,7 +21,7 @@
 //! criterion tested first.
 
 use super::geometry::{BondEvent, BondGeometry, PairOutput};
-use crate::math::{rotate_about, rotate_between, rotate_onto_plane, Vec3};
+use crate::math::{Turn, Vec3};
 use crate::state::{Bond, BondState};
 
 /// Normal and shear stress of a bond (Pa): `(sigma, tau)`.
@@ -45,15 +45,12 @@ pub fn apply(
     let n = g.normal;
     let (a_i, a_j) = (g.r_i - 0.5 * g.overlap, g.r_j - 0.5 * g.overlap);
     // Turn the stored vectors with the pair: its mean spin about the old
-    // normal, then the tilt of the normal; the projection only removes the
-    // rounding that would carry them off the bond plane.
+    // normal, then the tilt of the normal.
     if b.normal != Vec3::zeros() {
         let old = b.normal;
-        let spin = 0.5 * g.dt * old.dot(&(g.omega_i + g.omega_j));
-        let turn =
-            |v: Vec3| rotate_onto_plane(rotate_between(rotate_about(v, &old, spin), &old, &n), &n);
-        b.shear_force = turn(b.shear_force);
-        b.bend_moment = turn(b.bend_moment);
+        let turn = Turn::new(old, n, 0.5 * g.dt * old.dot(&(g.omega_i + g.omega_j)));
+        b.shear_force = turn.apply(b.shear_force);
+        b.bend_moment = turn.apply(b.bend_moment);
         b.twist_moment = n * b.twist_moment.dot(&old);
     }
     b.normal = n;
