@@ -8,7 +8,7 @@ use std::num::NonZeroUsize;
 pub const STANDARD_GRAVITY: Vec3 = Vec3::new(0.0, 0.0, -9.81);
 
 /// Default of the particle count from which [`Par::auto`] takes the
-/// parallel passes: on the development machine (README, Performance) two
+/// parallel passes: on the development machine (docs/performance.md) two
 /// threads lose against one at 1e3 particles and gain at 1e4.
 pub const DEFAULT_PARALLEL_MIN_PARTICLES: usize = 5_000;
 
