@@ -55,7 +55,7 @@ impl Checkpoint {
 }
 
 /// The materials of the test: the particles', then the walls'.
-fn materials(p: &ParticlesConfig, w: &WallsConfig) -> Vec<Material> {
+pub fn materials(p: &ParticlesConfig, w: &WallsConfig) -> Vec<Material> {
     vec![
         p.material(),
         Material {

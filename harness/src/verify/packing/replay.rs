@@ -14,8 +14,9 @@ use crate::error::CliError;
 use crate::reference::csv::{parse_f64, read_csv, CsvTable};
 use hygrobond_dem::bonding::create_bonds;
 use hygrobond_dem::config::Config;
+use hygrobond_dem::experiment::checkpoint::materials;
 use hygrobond_dem::experiment::uct::{self, Checkpoint, Observer, Rig};
-use hygrobond_dem::state::{Bond, Material, Wall, WallContact, WallMotion, WallShape};
+use hygrobond_dem::state::{Bond, Wall, WallContact, WallMotion, WallShape};
 use hygrobond_dem::step::STANDARD_GRAVITY;
 use hygrobond_dem::{Vec3, World};
 use std::path::Path;
@@ -151,14 +152,6 @@ fn vec3(r: &[String], t: &CsvTable, cols: [&str; 3]) -> Result<Vec3, CliError> {
 /// and plate, the wall contacts' shear forces.
 pub fn export_checkpoint(dir: &Path, c: &Config, t: &toml::Table) -> Result<Checkpoint, CliError> {
     let p = &c.packing.particles;
-    let wall_material = Material {
-        youngs_modulus: c.packing.walls.youngs_modulus_pa,
-        poisson_ratio: c.packing.walls.poisson_ratio,
-        restitution: c.packing.walls.restitution,
-        sliding_friction: c.packing.walls.sliding_friction,
-        rolling_friction: c.packing.walls.rolling_friction,
-        ..p.material()
-    };
     let g = get(t, dir, "scene.gravity_m_s2")?
         .as_array()
         .filter(|a| a.len() == 3)
@@ -172,7 +165,7 @@ pub fn export_checkpoint(dir: &Path, c: &Config, t: &toml::Table) -> Result<Chec
         ));
     }
     let mut world = World::new(
-        vec![p.material(), wall_material],
+        materials(p, &c.packing.walls),
         c.run.contact_model(),
         c.packing.numerics.skin_over_dp * p.diameter_m,
     );
