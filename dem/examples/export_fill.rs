@@ -40,13 +40,7 @@ fn main() {
     let pk = &c.packing;
     let count = particle_count(pk);
     let rc = 0.5 * pk.test.cylinder_diameter_m;
-    let fill = fill_cylinder(
-        count,
-        pk.particles.diameter_m,
-        pk.particles.size_spread,
-        rc,
-        pk.test.seed,
-    );
+    let fill = fill_cylinder(count, &pk.particles.number_sizes(), rc, pk.test.seed);
     let mut text = String::from("id,x_m,y_m,z_m,radius_m\n");
     for (k, (x, r)) in fill.centres.iter().zip(&fill.radii).enumerate() {
         writeln!(text, "{k},{:?},{:?},{:?},{r:?}", x.x, x.y, x.z).expect("a String");

@@ -1,14 +1,28 @@
 //! Bond creation at `t_create`, the only place that sizes bonds: for a
-//! pair (i, j, r_i, r_j, gap) the kernel's [`BondSizer`] gives the liquid
-//! bridge and the bond radius by (2)-(14), and the kernel's (17)-(19)
-//! ([`hygrobond_kernel::stiffness`]) its stiffnesses per area.
+//! pair (i, j, r_i, r_j, gap) the kernel gives the liquid bridge and the
+//! bond radius by (2)-(14), and its stiffnesses per area by (17)-(19).
+//!
+//! Which kernel route a pair takes (docs/size-distribution.md):
+//! - `bond.bridge_geometry = "toroid"` (default): a pair of equal spheres of
+//!   the reference diameter (the packing's Sauter mean, exactly `dp` when
+//!   all spheres are equal) by the paper's [`BondSizer`] (cubic or exact
+//!   toroid, `bond.filling_angle_method`), bit for bit as before; every other
+//!   pair by the two-radius toroid of [`TwoSphereSizer`] (the cubic has no
+//!   two-radius form: such pairs are routed to the exact toroid);
+//! - `"laplace-young"`: every pair by the exact Laplace-Young bridge of
+//!   [`TwoSphereSizer`].
+//!
+//! The two-sphere route uses one bulk pressure for all pairs and
+//! `k_N = E/(r_i + r_j)` ([`hygrobond_kernel::sizing_two`]).
 
-use crate::config::{key, BondConfig, Config, MoistureConfig, Validity};
+use crate::conditions::LocalConditions;
+use crate::config::{key, BondConfig, BridgeGeometry, Config, MoistureConfig, Validity};
 use crate::error::{permissive_would_help, DemError};
 use crate::state::Bond;
 use crate::step::neighbour::pairs_within;
 use crate::step::World;
-use hygrobond_kernel::sizing::{BondInputs, BondSizer};
+use hygrobond_kernel::sizing::{BondInputs, BondSizer, FillingAngleMethod};
+use hygrobond_kernel::sizing_two::{self, TwoSphereInputs, TwoSphereSizer};
 use hygrobond_kernel::stiffness::{normal_stiffness_per_area, shear_stiffness_per_area};
 use hygrobond_kernel::{KernelError, Param};
 
@@ -16,6 +30,13 @@ use hygrobond_kernel::{KernelError, Param};
 #[derive(Debug, Clone, Copy)]
 pub struct BondingPlan {
     sizer: BondSizer,
+    /// The two-sphere route (its reference diameter is set by
+    /// [`Self::with_reference_diameter`] or by [`Self::bonds`]).
+    two: TwoSphereSizer,
+    /// The reference diameter `d_ref` (m) of the bulk pressure, once known.
+    reference_diameter_m: Option<f64>,
+    /// `bond.bridge_geometry`.
+    pub geometry: BridgeGeometry,
     /// The porosity of (2): the packing's, unless `moisture.porosity` is set.
     pub porosity: f64,
     /// True if [`Self::porosity`] was measured in the packing.
@@ -86,6 +107,13 @@ impl BondingPlan {
         } else {
             bond.solubility
         };
+        // Under Laplace-Young no pair takes the paper's route: its sizer
+        // (the bulk state of the report) is the exact toroid, which holds
+        // for any contact angle.
+        let method = match bond.bridge_geometry {
+            BridgeGeometry::Toroid => bond.filling_angle_method.into(),
+            BridgeGeometry::LaplaceYoung => FillingAngleMethod::ExactToroidal,
+        };
         let inputs = BondInputs {
             saturation: moisture.saturation,
             porosity: eps,
@@ -93,11 +121,29 @@ impl BondingPlan {
             storage_time_h: bond.storage_time_h,
             t63_h: bond.t63_h,
             solubility,
-            method: bond.filling_angle_method.into(),
+            method,
         };
         let sizer = BondSizer::new(inputs, bond.validity.into()).map_err(translate)?;
+        let two = TwoSphereSizer::new(
+            TwoSphereInputs {
+                saturation: inputs.saturation,
+                porosity: inputs.porosity,
+                contact_angle_rad: inputs.contact_angle_rad,
+                storage_time_h: inputs.storage_time_h,
+                t63_h: inputs.t63_h,
+                solubility,
+                // Replaced by the packing's before any pair is sized.
+                reference_diameter_m: 1.0,
+                geometry: bond.bridge_geometry.into(),
+            },
+            bond.validity.into(),
+        )
+        .map_err(translate)?;
         Ok(Self {
             sizer,
+            two,
+            reference_diameter_m: None,
+            geometry: bond.bridge_geometry,
             porosity: eps,
             porosity_measured,
             range_over_dp: bond.range_over_dp,
@@ -112,32 +158,62 @@ impl BondingPlan {
         &self.sizer
     }
 
-    /// The one diameter `dp` of a pair, for its gap ratio `a/dp`, its bond
-    /// radius `R_B = (R_B/dp) dp` and its normal stiffness `k_N = E/dp` (18):
-    /// the harmonic-mean diameter `4 r_i r_j / (r_i + r_j)`.
-    ///
-    /// The paper's spheres are equal, and there `dp` is at once the
-    /// diameter that scales the bridge and the centre distance `r_i + r_j`
-    /// that is the bond's length `L0` in (17). For unequal spheres the two
-    /// differ; the harmonic mean is the diameter of the equal spheres with
-    /// the pair's reduced radius `r_i r_j / (r_i + r_j)`, which is what the
-    /// liquid bridge between them sees at small gaps (the Derjaguin
-    /// approximation, as in Willett et al. 2000), so the chain (2)-(14)
-    /// keeps its meaning, and (18) takes the same length. It lies below the
-    /// centre distance by `(r_i - r_j)^2 / (r_i + r_j)`: 1 % at most for
-    /// `particles.size_spread = 0.1`.
-    ///
-    /// Written as `(r_i + r_j) - (r_i - r_j)^2 / (r_i + r_j)`, which is the
-    /// same number, so that equal spheres get exactly `r_i + r_j`.
-    pub fn pair_diameter(r_i: f64, r_j: f64) -> f64 {
-        let sum = r_i + r_j;
-        let diff = r_i - r_j;
-        sum - diff * diff / sum
+    /// The two-sphere sizer (its reference diameter as set).
+    pub fn two_sphere_sizer(&self) -> &TwoSphereSizer {
+        &self.two
+    }
+
+    /// The reference diameter `d_ref` (m) of the bulk pressure, if set.
+    pub fn reference_diameter_m(&self) -> Option<f64> {
+        self.reference_diameter_m
+    }
+
+    /// This plan with the reference diameter `d_ref` (m): the pairs of
+    /// equal spheres of diameter `d_ref` take the paper's route under the
+    /// toroid, and every pair's pressure is `F_pK d_L / d_ref`.
+    pub fn with_reference_diameter(mut self, d_ref: f64) -> Result<Self, DemError> {
+        self.two = self
+            .two
+            .with_reference_diameter(d_ref)
+            .map_err(|source| DemError::Kernel {
+                key: "particles.diameter_m".into(),
+                source,
+                note: Some("the packing's Sauter mean diameter".into()),
+                permissive_helps: false,
+            })?;
+        self.reference_diameter_m = Some(d_ref);
+        Ok(self)
+    }
+
+    /// The reference diameter of a packing of spheres of `radii` (m): the
+    /// Sauter mean `d32 = 2 sum r^3 / sum r^2` (the diameter of equal
+    /// spheres of the same specific surface, the size that sets the pores
+    /// in the Kozeny-Carman sense), exactly `2 r` if all radii are equal.
+    pub fn reference_diameter(radii: &[f64]) -> f64 {
+        let (lo, hi) = radii
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(l, h), &r| (l.min(r), h.max(r)));
+        if lo == hi {
+            return 2.0 * hi;
+        }
+        let (s3, s2) = radii
+            .iter()
+            .fold((0.0, 0.0), |(a, b), &r| (a + r * r * r, b + r * r));
+        2.0 * s3 / s2
+    }
+
+    /// True if the pair of radii `r_i`, `r_j` takes the paper's route.
+    pub fn papers_route(&self, r_i: f64, r_j: f64) -> bool {
+        self.geometry == BridgeGeometry::Toroid
+            && r_i == r_j
+            && self.reference_diameter_m.map_or(true, |d| 2.0 * r_i == d)
     }
 
     /// The bond of pair `(i, j)` of radii `r_i`, `r_j` (m) at surface gap
-    /// `gap` (m): `None` beyond the bond range or the rupture distance, or
-    /// while no solid has formed (`t_storage = 0`).
+    /// `gap` (m): `None` beyond the bond range (`bond.range_over_dp` times
+    /// the larger diameter) or the rupture distance, or while no solid has
+    /// formed (`t_storage = 0`). A pair off the paper's route needs the
+    /// reference diameter ([`Self::with_reference_diameter`]).
     pub fn bond_for(
         &self,
         i: u32,
@@ -146,7 +222,63 @@ impl BondingPlan {
         r_j: f64,
         gap: f64,
     ) -> Result<Option<Bond>, DemError> {
-        let dp = Self::pair_diameter(r_i, r_j);
+        if self.papers_route(r_i, r_j) {
+            return self.papers_bond(i, j, r_i + r_j, gap);
+        }
+        let d_l = 2.0 * r_i.max(r_j);
+        if gap > self.range_over_dp * d_l {
+            return Ok(None);
+        }
+        let gap_ratio = gap / d_l;
+        let sizing = |source| DemError::PairSizing { gap_ratio, source };
+        if self.reference_diameter_m.is_none() {
+            return Err(DemError::config(
+                "particles.diameter_m",
+                "a pair of unequal spheres (or under bond.bridge_geometry = \"laplace-young\") \
+                 needs the packing's reference diameter: BondingPlan::with_reference_diameter",
+            ));
+        }
+        let Some(pb) = self.two.pair(r_i, r_j, gap).map_err(sizing)? else {
+            return Ok(None);
+        };
+        self.two_sphere_bond_with_radius(i, j, r_i, r_j, gap, pb.bond_radius_m, pb.liquid_volume_m3)
+    }
+
+    /// The hook for local conditions on the two-sphere route
+    /// (`crate::conditions`): the bond of pair `(i, j)` of radii `r_i`,
+    /// `r_j` (m) at gap `gap` (m) with its bond radius `radius_m` (m) and
+    /// liquid volume `volume_m3` given; `k_N = E/(r_i + r_j)`,
+    /// `k_T = E/(2 R_B)`; `None` while `R_B = 0`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn two_sphere_bond_with_radius(
+        &self,
+        i: u32,
+        j: u32,
+        r_i: f64,
+        r_j: f64,
+        gap: f64,
+        radius_m: f64,
+        volume_m3: f64,
+    ) -> Result<Option<Bond>, DemError> {
+        let gap_ratio = gap / (2.0 * r_i.max(r_j));
+        let sizing = |source| DemError::PairSizing { gap_ratio, source };
+        if radius_m <= 0.0 {
+            return Ok(None); // t_storage = 0: no solid yet
+        }
+        let e = self.youngs_modulus_pa;
+        let kn = match self.kn_override {
+            Some(k) => k,
+            None => sizing_two::normal_stiffness_per_area(e, r_i, r_j).map_err(sizing)?,
+        };
+        let kt = match self.kt_override {
+            Some(k) => k,
+            None => shear_stiffness_per_area(e, radius_m).map_err(sizing)?,
+        };
+        Ok(Some(Bond::new(i, j, radius_m, gap, volume_m3, kn, kt)))
+    }
+
+    /// The paper's route for a pair of equal spheres of diameter `dp`.
+    fn papers_bond(&self, i: u32, j: u32, dp: f64, gap: f64) -> Result<Option<Bond>, DemError> {
         if gap > self.range_over_dp * dp {
             return Ok(None);
         }
@@ -155,7 +287,34 @@ impl BondingPlan {
         let Some(pb) = self.sizer.pair(gap_ratio).map_err(sizing)? else {
             return Ok(None);
         };
-        let radius = pb.bond_radius_over_dp * dp;
+        self.bond_with_radius(
+            i,
+            j,
+            dp,
+            gap,
+            pb.bond_radius_over_dp,
+            pb.liquid_volume_over_dp3,
+        )
+    }
+
+    /// The hook for local conditions (`crate::conditions`): the bond of
+    /// pair `(i, j)` of equal spheres of diameter `dp` (m) on the paper's route at gap
+    /// `gap` (m) with its bond radius `R_B/dp` and liquid volume `V/dp^3`
+    /// given, its stiffnesses by (17)-(19); `None` while `R_B = 0`.
+    pub fn bond_with_radius(
+        &self,
+        i: u32,
+        j: u32,
+        dp: f64,
+        gap: f64,
+        radius_over_dp: f64,
+        volume_over_dp3: f64,
+    ) -> Result<Option<Bond>, DemError> {
+        let sizing = |source| DemError::PairSizing {
+            gap_ratio: gap / dp,
+            source,
+        };
+        let radius = radius_over_dp * dp;
         if radius <= 0.0 {
             return Ok(None); // t_storage = 0: no solid yet
         }
@@ -168,7 +327,7 @@ impl BondingPlan {
             Some(k) => k,
             None => shear_stiffness_per_area(e, radius).map_err(sizing)?,
         };
-        let volume = pb.liquid_volume_over_dp3 * dp.powi(3);
+        let volume = volume_over_dp3 * dp.powi(3);
         Ok(Some(Bond::new(i, j, radius, gap, volume, kn, kt)))
     }
 
@@ -176,6 +335,30 @@ impl BondingPlan {
     /// of the largest sphere are searched, then each is sized by
     /// [`Self::bond_for`].
     pub fn bonds(&self, world: &World) -> Result<BondSummary, DemError> {
+        let plan = self.with_packing_reference(world)?;
+        plan.bonds_by(world, |i, j, ri, rj, gap, _z| {
+            plan.bond_for(i, j, ri, rj, gap)
+        })
+    }
+
+    /// This plan with the reference diameter of the packing in `world` (its
+    /// Sauter mean, [`Self::reference_diameter`]) unless one is set.
+    pub fn with_packing_reference(&self, world: &World) -> Result<Self, DemError> {
+        let r = &world.particles.radius;
+        match self.reference_diameter_m {
+            Some(_) => Ok(*self),
+            None if r.is_empty() => Ok(*self),
+            None => self.with_reference_diameter(Self::reference_diameter(r)),
+        }
+    }
+
+    /// The pair search of [`Self::bonds`] with each pair `(i, j, r_i, r_j,
+    /// gap, z)` (z: the height of its midpoint, m) sized by `size`.
+    fn bonds_by(
+        &self,
+        world: &World,
+        mut size: impl FnMut(u32, u32, f64, f64, f64, f64) -> Result<Option<Bond>, DemError>,
+    ) -> Result<BondSummary, DemError> {
         let p = &world.particles;
         let d_max = p.radius.iter().cloned().fold(0.0, f64::max) * 2.0;
         let pairs = pairs_within(&p.pos, &p.radius, self.range_over_dp * d_max);
@@ -185,7 +368,8 @@ impl BondingPlan {
             let (i, j) = (pair.i as usize, pair.j as usize);
             let (ri, rj) = (p.radius[i], p.radius[j]);
             let gap = (p.pos[j] - p.pos[i]).norm() - ri - rj;
-            if let Some(b) = self.bond_for(pair.i, pair.j, ri, rj, gap)? {
+            let z = 0.5 * (p.pos[i].z + p.pos[j].z);
+            if let Some(b) = size(pair.i, pair.j, ri, rj, gap, z)? {
                 liquid += b.liquid_volume;
                 bonds.push(b);
             }
@@ -200,14 +384,54 @@ impl BondingPlan {
 
 /// Create the bonds of the packing at `t_create` for configuration `c`,
 /// with the packing's measured `porosity`.
+/// With a storage history (`[storage]`) each bond is sized from its local
+/// conditions by `crate::conditions`.
 pub fn create_bonds(c: &Config, world: &World, porosity: f64) -> Result<BondSummary, DemError> {
-    BondingPlan::new(
+    let plan = BondingPlan::new(
         &c.run.moisture,
         &c.run.bond,
         porosity,
         c.packing.particles.youngs_modulus_pa,
     )?
-    .bonds(world)
+    .with_packing_reference(world)?;
+    if !c.run.storage.has_history() {
+        return plan.bonds(world);
+    }
+    let p = &world.particles;
+    let top = p.pos.iter().zip(&p.radius).map(|(x, r)| x.z + r);
+    let top = top.fold(f64::NEG_INFINITY, f64::max);
+    let mut local = LocalConditions::new(
+        c,
+        plan.sizer().inputs(),
+        plan.two_sphere_sizer().inputs(),
+        top,
+    )?;
+    let mut summary = plan.bonds_by(world, |i, j, ri, rj, gap, z| {
+        if plan.papers_route(ri, rj) {
+            let dp = ri + rj;
+            if gap > plan.range_over_dp * dp {
+                return Ok(None);
+            }
+            let h = local.pair(z, gap / dp)?;
+            return plan.bond_with_radius(
+                i,
+                j,
+                dp,
+                gap,
+                h.bond_radius_over_dp,
+                h.liquid_volume_over_dp3,
+            );
+        }
+        if gap > plan.range_over_dp * 2.0 * ri.max(rj) {
+            return Ok(None);
+        }
+        let h = local.pair_two(z, ri, rj, gap)?;
+        plan.two_sphere_bond_with_radius(i, j, ri, rj, gap, h.bond_radius_m, h.liquid_volume_m3)
+    })?;
+    if let Some(s) = local.last_sizer() {
+        summary.sizer = s;
+    }
+    Ok(summary)
 }
 
 #[cfg(test)]
@@ -251,25 +475,6 @@ mod tests {
         assert_eq!(bond.ks_per_area, e / (2.0 * rb));
         assert_eq!(bond.liquid_volume, pb.liquid_volume_over_dp3 * dp.powi(3));
         assert_eq!(bond.gap_at_creation, gap);
-    }
-
-    /// Unequal spheres: one diameter, the harmonic mean, for the gap ratio,
-    /// the bond radius and k_N alike.
-    #[test]
-    fn unequal_spheres_use_one_pair_diameter() {
-        let p = plan(0.42, MoistureConfig::default(), BondConfig::default());
-        let (ri, rj, e) = (0.0027, 0.0033, 1.0e8);
-        let dp = BondingPlan::pair_diameter(ri, rj);
-        let hm = 4.0 * ri * rj / (ri + rj);
-        approx::assert_relative_eq!(dp, hm, max_relative = 4.0 * f64::EPSILON); // two roundings apart
-        let gap = 0.01 * dp;
-        let pb = p.sizer().pair(gap / dp).unwrap().unwrap();
-        let bond = p.bond_for(0, 1, ri, rj, gap).unwrap().unwrap();
-        assert_eq!(bond.radius, pb.bond_radius_over_dp * dp);
-        assert_eq!(bond.kn_per_area, e / dp);
-        assert_eq!(bond.ks_per_area, e / (2.0 * bond.radius));
-        // Equal spheres: exactly their diameter.
-        assert_eq!(BondingPlan::pair_diameter(0.0031, 0.0031), 0.0062);
     }
 
     #[test]

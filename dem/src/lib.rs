@@ -13,11 +13,14 @@
 //! 2. [`step`]: the time step, [`step::step`]`(&mut World, &StepParams, &mut
 //!    StepWorkspace)`; its order is described once, in ARCHITECTURE.md;
 //! 3. [`error`], [`config`]: typed errors and the typed configuration;
-//! 4. [`bonding`]: the bond of one pair at `t_create`, through the kernel;
+//! 4. [`conditions`] (the local storage conditions of a pair and its bond
+//!    radius after a history), [`bonding`]: the bond of one pair at
+//!    `t_create`, through the kernel;
 //! 5. [`experiment`] (the compression test, its checkpoint, the fill) and
 //!    [`io`] (VTK).
 
 pub mod bonding;
+pub mod conditions;
 pub mod config;
 pub mod error;
 pub mod experiment;

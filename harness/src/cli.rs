@@ -90,9 +90,15 @@ pub enum Command {
         /// Contact angle delta (degrees)
         #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
         contact_angle_deg: f64,
-        /// How the local filling angle is found
+        /// How the local filling angle is found (the paper's route, without --geometry)
         #[arg(long, value_enum, default_value_t = Method::Cubic)]
         method: Method,
+        /// Two unequal spheres: toroid (for two radii) or laplace-young; lengths over the larger diameter
+        #[arg(long, value_enum)]
+        geometry: Option<crate::bridge_cmd::Geometry>,
+        /// Two unequal spheres: Q = R_small / R_large (default 1; alone it selects the toroid)
+        #[arg(long, allow_hyphen_values = true)]
+        radius_ratio: Option<f64>,
         /// Compute outside the model's validity range, flagged as extrapolated
         #[arg(long)]
         permissive: bool,

@@ -120,6 +120,10 @@ pub struct BondArgs {
     pub temperature_c: Option<f64>,
     pub contact_angle_deg: f64,
     pub method: FillingAngleMethod,
+    /// Two spheres: the geometry (`None` with `radius_ratio`: the toroid).
+    pub geometry: Option<crate::bridge_cmd::Geometry>,
+    /// Two spheres: `Q = R_small / R_large`.
+    pub radius_ratio: Option<f64>,
     pub permissive: bool,
 }
 
@@ -156,6 +160,9 @@ pub fn bond(a: BondArgs) -> Result<Value, CliError> {
         solubility,
         method: a.method,
     };
+    if a.geometry.is_some() || a.radius_ratio.is_some() {
+        return two_sphere_bond(&a, inputs, policy);
+    }
     let sizer = BondSizer::new(inputs, policy).map_err(ke)?;
     let pair = sizer.pair(a.gap_ratio).map_err(ke)?;
     Ok(json!({
@@ -174,6 +181,76 @@ pub fn bond(a: BondArgs) -> Result<Value, CliError> {
         "filling_angle_deg": pair.map(|p| p.filling_angle_rad.to_degrees()),
         "liquid_bridge_radius_over_dp": pair.map(|p| p.liquid_bridge_radius_over_dp),
         "bond_radius_over_dp": pair.map(|p| p.bond_radius_over_dp),
+        "extrapolated": sizer.extrapolated,
+        "validity": validity_name(policy),
+    }))
+}
+
+/// `hygrobond bond --geometry G --radius-ratio Q`: the two-sphere bond of
+/// `hygrobond_kernel::sizing_two`, lengths over the larger diameter (which
+/// is also the reference diameter of `F_pK`, so the pair's pressure is the
+/// bulk's). `filling_angle_deg` is the larger sphere's.
+fn two_sphere_bond(a: &BondArgs, b: BondInputs, policy: Validity) -> Result<Value, CliError> {
+    use crate::bridge_cmd::Geometry;
+    use hygrobond_kernel::sizing_two::{BridgeGeometry, TwoSphereInputs, TwoSphereSizer};
+    let ke = |e| {
+        from_kernel(
+            e,
+            "--saturation, --porosity, --contact-angle-deg and --radius-ratio",
+        )
+    };
+    let q = finite("--radius-ratio", a.radius_ratio.unwrap_or(1.0))?;
+    let q = in_range(
+        "--radius-ratio",
+        q,
+        hygrobond_kernel::laplace_young::solve::RADIUS_RATIO_RANGE,
+    )?;
+    let geometry = a.geometry.unwrap_or(Geometry::Toroid);
+    let sizer = TwoSphereSizer::new(
+        TwoSphereInputs {
+            saturation: b.saturation,
+            porosity: b.porosity,
+            contact_angle_rad: b.contact_angle_rad,
+            storage_time_h: b.storage_time_h,
+            t63_h: b.t63_h,
+            solubility: b.solubility,
+            reference_diameter_m: 1.0,
+            geometry: match geometry {
+                Geometry::Toroid => BridgeGeometry::Toroid,
+                Geometry::LaplaceYoung => BridgeGeometry::LaplaceYoung,
+            },
+        },
+        policy,
+    )
+    .map_err(ke)?;
+    // The larger sphere A of diameter 1, the smaller B: lengths over d_L.
+    let (ra, rb) = (0.5, 0.5 * q);
+    let pair = sizer.pair(ra, rb, a.gap_ratio).map_err(ke)?;
+    let rupture = sizer.rupture_gap_m(ra, rb).map_err(ke)?;
+    Ok(json!({
+        "saturation": b.saturation,
+        "porosity": b.porosity,
+        "gap_ratio": a.gap_ratio,
+        "storage_time_h": b.storage_time_h,
+        "t63_h": b.t63_h,
+        "geometry": match geometry {
+            Geometry::Toroid => "toroid",
+            Geometry::LaplaceYoung => "laplace-young",
+        },
+        "radius_ratio": q,
+        "contact_angle_deg": a.contact_angle_deg,
+        "f_pk": sizer.f_pk,
+        "mean_filling_angle_deg": sizer.mean_filling_angle_rad.to_degrees(),
+        "rupture_gap_ratio": rupture,
+        "solubility": b.solubility,
+        "crystallisation_progress": sizer.radius_factor / b.solubility,
+        "bridge": pair.is_some(),
+        "filling_angle_deg": pair.map(|p| p.filling_angle_a_rad.to_degrees()),
+        "filling_angle_large_deg": pair.map(|p| p.filling_angle_a_rad.to_degrees()),
+        "filling_angle_small_deg": pair.map(|p| p.filling_angle_b_rad.to_degrees()),
+        "liquid_bridge_radius_over_dp": pair.map(|p| p.neck_radius_m),
+        "bond_radius_over_dp": pair.map(|p| p.bond_radius_m),
+        "volume_over_dp3": pair.map(|p| p.liquid_volume_m3),
         "extrapolated": sizer.extrapolated,
         "validity": validity_name(policy),
     }))

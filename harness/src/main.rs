@@ -81,10 +81,14 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
             temperature_c,
             contact_angle_deg,
             method,
+            geometry,
+            radius_ratio,
             permissive,
             json,
         } => print(
             &kernel_cmds::bond(kernel_cmds::BondArgs {
+                geometry,
+                radius_ratio,
                 saturation,
                 porosity,
                 gap_ratio,

@@ -25,6 +25,8 @@
 //! | Table 4 | [`moisture::sorption_moisture_content`] |
 //! | (17)-(19) | [`stiffness::normal_stiffness_per_area`], [`stiffness::shear_stiffness_per_area`] |
 //! | (2)-(14) chained | [`sizing::BondSizer`] |
+//! | (2)-(14), (17)-(19) for two unequal spheres (toroid or Laplace-Young) | [`sizing_two::TwoSphereSizer`], [`sizing_two::normal_stiffness_per_area`] |
+//! | (14) across a storage history (equivalent time), isotherm, CRH | [`history::continue_growth`], [`history::bond_radius`], [`history::Isotherm`], [`history::check_history`] |
 //! | exact Laplace-Young, two radii, contact angle | [`laplace_young::bridge`], [`laplace_young::rupture`], [`laplace_young::bridge_for_volume`] |
 //!
 //! Angles are in radians except the cubic's variable, which the paper
@@ -40,6 +42,7 @@ pub mod cubic;
 pub mod cubic_fit;
 pub mod error;
 pub mod filling;
+pub mod history;
 mod interp;
 pub mod laplace_young;
 pub mod moisture;
@@ -47,6 +50,7 @@ pub mod param;
 pub mod policy;
 mod roots;
 pub mod sizing;
+pub mod sizing_two;
 pub mod stiffness;
 pub mod toroidal;
 pub mod water;

@@ -15,10 +15,13 @@ mod keys;
 pub mod limits;
 mod sections;
 pub mod silo;
+pub mod size_distribution;
+pub mod storage;
 mod validate;
 
 pub use keys::key;
 pub use sections::*;
+pub use storage::StorageConfig;
 pub use validate::{rows, validate, Row};
 
 use crate::error::DemError;
@@ -37,7 +40,7 @@ pub struct PackingConfig {
 }
 
 /// What a run does with a packing.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RunConfig {
     pub moisture: MoistureConfig,
@@ -48,6 +51,8 @@ pub struct RunConfig {
     /// The run's keys of `[numerics]`.
     pub numerics: RunNumerics,
     pub output: OutputConfig,
+    /// `[storage]`: a history of conditions and a spatial field (none by default).
+    pub storage: StorageConfig,
 }
 
 impl RunConfig {

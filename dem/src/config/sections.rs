@@ -14,8 +14,12 @@ use serde::{Deserialize, Serialize};
 pub struct ParticlesConfig {
     /// Sphere diameter (m). Paper, section 5: 6 mm.
     pub diameter_m: f64,
-    /// Relative half-width of a uniform diameter distribution (0 = equal spheres).
+    /// Relative half-width of a uniform diameter distribution (0 = equal
+    /// spheres), for `size_distribution.kind = "spread"` only.
     pub size_spread: f64,
+    /// The sizes of the fill (default: "spread", from `diameter_m` and
+    /// `size_spread`); see [`super::size_distribution`].
+    pub size_distribution: super::size_distribution::SizeDistribution,
     /// Particle density (kg/m^3). Urea: about 1330.
     pub density_kg_m3: f64,
     /// Young's modulus (Pa). Reduced from urea's GPa range, as usual in DEM,
@@ -35,6 +39,25 @@ pub struct ParticlesConfig {
 }
 
 impl ParticlesConfig {
+    /// The fill's diameters by number.
+    pub fn number_sizes(&self) -> super::size_distribution::NumberSizes {
+        super::size_distribution::NumberSizes::new(
+            &self.size_distribution,
+            self.diameter_m,
+            self.size_spread,
+        )
+    }
+
+    /// The diameter (m) that scales the packing's lengths (Verlet skin,
+    /// headroom, inertial number): `diameter_m` for "spread", otherwise the
+    /// diameter of the mean sphere volume.
+    pub fn nominal_diameter_m(&self) -> f64 {
+        match self.size_distribution {
+            super::size_distribution::SizeDistribution::Spread => self.diameter_m,
+            _ => self.number_sizes().moment(3).cbrt(),
+        }
+    }
+
     /// The particle material of this section (default: urea prills).
     pub fn material(&self) -> crate::state::Material {
         crate::state::Material {
@@ -54,6 +77,7 @@ impl Default for ParticlesConfig {
         Self {
             diameter_m: 0.006,
             size_spread: 0.0,
+            size_distribution: super::size_distribution::SizeDistribution::Spread,
             density_kg_m3: 1330.0,
             youngs_modulus_pa: 1.0e8,
             poisson_ratio: 0.25,
@@ -211,6 +235,29 @@ impl From<FillingAngleMethod> for hygrobond_kernel::sizing::FillingAngleMethod {
     }
 }
 
+/// `bond.bridge_geometry`: a serde mirror of the kernel's
+/// [`hygrobond_kernel::sizing_two::BridgeGeometry`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BridgeGeometry {
+    /// The circular meniscus: equal spheres of the reference size by the
+    /// paper's route (`bond.filling_angle_method`), all other pairs by the
+    /// two-radius toroid.
+    #[default]
+    Toroid,
+    /// The exact Laplace-Young meniscus for every pair.
+    LaplaceYoung,
+}
+
+impl From<BridgeGeometry> for hygrobond_kernel::sizing_two::BridgeGeometry {
+    fn from(g: BridgeGeometry) -> Self {
+        match g {
+            BridgeGeometry::Toroid => Self::Toroid,
+            BridgeGeometry::LaplaceYoung => Self::LaplaceYoung,
+        }
+    }
+}
+
 /// `bond.validity`: a serde mirror of the kernel's [`hygrobond_kernel::Validity`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -235,8 +282,12 @@ impl From<Validity> for hygrobond_kernel::Validity {
 pub struct BondConfig {
     /// "parallel" (Potyondy & Cundall) or "yade-cohesive" (YADE comparison).
     pub model: BondModel,
-    /// Local filling angle by "cubic" (the paper's (9)-(12)) or "exact" (toroid).
+    /// Local filling angle by "cubic" (the paper's (9)-(12)) or "exact" (toroid),
+    /// for the pairs of equal spheres of the reference size under the toroid.
     pub filling_angle_method: FillingAngleMethod,
+    /// Liquid-bridge shape: "toroid" (the paper's) or "laplace-young" (exact).
+    /// Unequal spheres always use the two-sphere geometry of this kind.
+    pub bridge_geometry: BridgeGeometry,
     /// Bond range a_max/dp: pairs with a larger surface gap are not searched.
     /// Paper: 0.02-0.05 for many cases.
     pub range_over_dp: f64,
@@ -267,6 +318,7 @@ impl Default for BondConfig {
         Self {
             model: BondModel::Parallel,
             filling_angle_method: FillingAngleMethod::Cubic,
+            bridge_geometry: BridgeGeometry::Toroid,
             range_over_dp: 0.05,
             storage_time_h: 12.0,
             t63_h: 12.0,
@@ -421,5 +473,6 @@ macro_rules! spelled {
 
 spelled!(BondModel { Parallel => "parallel", YadeCohesive => "yade-cohesive" });
 spelled!(FillingAngleMethod { Cubic => "cubic", Exact => "exact" });
+spelled!(BridgeGeometry { Toroid => "toroid", LaplaceYoung => "laplace-young" });
 spelled!(Validity { Strict => "strict", Permissive => "permissive" });
 spelled!(ContactModelKind { HertzMindlin => "hertz-mindlin", YadeLinear => "yade-linear" });

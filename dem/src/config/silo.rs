@@ -315,6 +315,17 @@ impl SiloConfig {
                 ),
             ));
         }
+        let dist = self.base.packing.particles.size_distribution;
+        if dist != super::size_distribution::SizeDistribution::Spread {
+            return Err(DemError::config(
+                "particles.size_distribution",
+                format!(
+                    "particles.size_distribution = {dist:?}: the silo fills spheres of \
+                     particles.diameter_m with particles.size_spread; size distributions are \
+                     the compression test's so far"
+                ),
+            ));
+        }
         for r in rows(self) {
             if r.applies && !r.valid.contains(r.value) {
                 return Err(DemError::OutOfRange {

@@ -170,6 +170,7 @@ fn selector_names_are_their_serde_spellings() {
     }
     check(BondModel::ALL);
     check(FillingAngleMethod::ALL);
+    check(BridgeGeometry::ALL);
     check(Validity::ALL);
     check(ContactModelKind::ALL);
 }

@@ -49,8 +49,9 @@ pub fn rows(c: &Config) -> Vec<Row> {
     let k = &c.run.crush;
     let n = &c.run.numerics;
     let o = &c.run.output;
+    let st = &c.run.storage;
     let inf = f64::INFINITY;
-    vec![
+    let mut rows = vec![
         row("particles.diameter_m", p.diameter_m, open(0.0, 1.0)),
         row("particles.size_spread", p.size_spread, closed(0.0, 0.5)),
         row("particles.density_kg_m3", p.density_kg_m3, open(0.0, 1e5)),
@@ -198,7 +199,15 @@ pub fn rows(c: &Config) -> Vec<Row> {
             o.record_every_steps as f64,
             ValidRange::closed_open(1.0, inf),
         ),
-    ]
+        row(
+            "storage.critical_rh_pct",
+            st.critical_rh_pct,
+            ValidRange::open_closed(0.0, 100.0),
+        ),
+        row("storage.surface_z_m", st.surface_z_m, open(-1e6, 1e6)),
+    ];
+    rows.extend(p.size_distribution.rows());
+    rows
 }
 
 /// Refuse the first value outside its row's range.
@@ -212,5 +221,19 @@ pub fn validate(c: &Config) -> Result<(), DemError> {
             });
         }
     }
-    Ok(())
+    let p = &c.packing.particles;
+    if p.size_spread != 0.0
+        && p.size_distribution != super::size_distribution::SizeDistribution::Spread
+    {
+        return Err(DemError::config(
+            "particles.size_spread",
+            format!(
+                "particles.size_spread = {} applies to particles.size_distribution.kind = \"spread\" \
+                 only: set it to 0 or use one of the two",
+                p.size_spread
+            ),
+        ));
+    }
+    p.size_distribution.check()?;
+    super::storage::check(c)
 }

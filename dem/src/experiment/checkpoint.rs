@@ -103,7 +103,12 @@ pub fn particle_count(c: &PackingConfig) -> usize {
     }
     let r = 0.5 * c.test.cylinder_diameter_m;
     let v = std::f64::consts::PI * r * r * c.test.cylinder_height_m;
-    let vp = std::f64::consts::PI / 6.0 * c.particles.diameter_m.powi(3);
+    let vp = match c.particles.size_distribution {
+        crate::config::size_distribution::SizeDistribution::Spread => {
+            std::f64::consts::PI / 6.0 * c.particles.diameter_m.powi(3)
+        }
+        _ => c.particles.number_sizes().mean_volume_m3(),
+    };
     (c.test.fill_solid_fraction * v / vp).round().max(1.0) as usize
 }
 
@@ -117,8 +122,8 @@ pub fn prepare_packing(c: &Config, obs: &mut dyn Observer) -> Result<Checkpoint,
     let (pk, n) = (&c.packing, &c.run.numerics);
     let count = particle_count(pk);
     let rc = 0.5 * pk.test.cylinder_diameter_m;
-    let d = pk.particles.diameter_m;
-    let fill = fill_cylinder(count, d, pk.particles.size_spread, rc, pk.test.seed);
+    let d = pk.particles.nominal_diameter_m();
+    let fill = fill_cylinder(count, &pk.particles.number_sizes(), rc, pk.test.seed);
     let mut world = World::new(
         materials(&pk.particles, &pk.walls),
         c.run.contact_model(),

@@ -2,6 +2,7 @@
 //! addition from a seeded ChaCha8 generator (the same seed gives the same
 //! packing on every platform), in a column tall enough for the loose fill.
 
+use crate::config::size_distribution::NumberSizes;
 use crate::math::Vec3;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -18,13 +19,13 @@ pub struct Fill {
 /// jams near 0.38, so 0.30 leaves room for every sphere to find a place fast.
 pub const LOOSE_FRACTION: f64 = 0.30;
 
-/// Fill `count` spheres of diameter `d (1 + u spread)`, `u` uniform in
-/// [-1, 1], into the cylinder of inner radius `cyl_radius` from `z = 0`,
-/// sorted by height (bottom first).
-pub fn fill_cylinder(count: usize, d: f64, spread: f64, cyl_radius: f64, seed: u64) -> Fill {
+/// Fill `count` spheres with diameters drawn from `sizes` (one uniform
+/// number each, first all sizes, then the positions) into the cylinder of
+/// inner radius `cyl_radius` from `z = 0`, sorted by height (bottom first).
+pub fn fill_cylinder(count: usize, sizes: &NumberSizes, cyl_radius: f64, seed: u64) -> Fill {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let radii: Vec<f64> = (0..count)
-        .map(|_| 0.5 * d * (1.0 + spread * (2.0 * rng.random::<f64>() - 1.0)))
+        .map(|_| 0.5 * sizes.diameter(rng.random::<f64>()))
         .collect();
     let volume: f64 = radii
         .iter()

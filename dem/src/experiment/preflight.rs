@@ -124,8 +124,8 @@ pub fn check_preparation_step(c: &Config, dt: f64) -> Result<(), DemError> {
 
 /// The smallest and largest radius of the fill (m).
 fn radii(pk: &PackingConfig) -> (f64, f64) {
-    let (d, s) = (pk.particles.diameter_m, pk.particles.size_spread);
-    (0.5 * d * (1.0 - s), 0.5 * d * (1.0 + s))
+    let (lo, hi) = pk.particles.number_sizes().diameter_range();
+    (0.5 * lo, 0.5 * hi)
 }
 
 /// The stability bound of the contact law before the packing is made.
@@ -210,7 +210,10 @@ pub fn check_model(c: &Config) -> Result<(), DemError> {
     policy
         .assess(Param::Saturation, m.saturation, SATURATION_VALIDITY)
         .map_err(|e| kernel("moisture.saturation", e, strict))?;
-    if b.filling_angle_method == FillingAngleMethod::Cubic {
+    // Under Laplace-Young the cubic sizes no pair (bonding.rs).
+    if b.filling_angle_method == FillingAngleMethod::Cubic
+        && b.bridge_geometry == crate::config::BridgeGeometry::Toroid
+    {
         policy
             .assess(
                 Param::ContactAngleRad,

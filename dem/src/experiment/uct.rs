@@ -300,7 +300,7 @@ pub fn crush_from(
 ) -> Result<UctResult, DemError> {
     let c = &Config {
         packing: cp.packing,
-        run: *run,
+        run: run.clone(),
     };
     let mut times = PhaseTimes {
         fill_and_settle: cp.wall_time_s[0],
@@ -467,7 +467,7 @@ pub fn crush_from(
     obs.snapshot("end", &world);
     times.crush = t_crush.elapsed().as_secs_f64();
     let strength = peak / a;
-    let d = c.packing.particles.diameter_m;
+    let d = c.packing.particles.nominal_diameter_m();
     let inertial = if strength > 0.0 {
         v / height * d * (c.packing.particles.density_kg_m3 / strength).sqrt()
     } else {

@@ -339,15 +339,16 @@ fn below_wave_speed(field: &dyn Fn() -> String, speed: f64, c: f64) -> Check {
     }
 }
 
-/// A radius from the packing's size distribution: `d (1 + u spread) / 2`,
-/// `u` in [-1, 1] (`fill::fill_cylinder`).
+/// A radius from the packing's size distribution: within half its
+/// smallest and largest diameter (`fill::fill_cylinder`).
 fn size(field: &dyn Fn() -> String, r: f64, pk: &PackingConfig) -> Check {
     let pk = &pk.particles;
     // Relative 1e-12: the radii are computed once and written exactly
     // (float round trip); the margin covers the rounding of the bounds.
     let tol = 1e-12;
-    let lo = 0.5 * pk.diameter_m * (1.0 - pk.size_spread) * (1.0 - tol);
-    let hi = 0.5 * pk.diameter_m * (1.0 + pk.size_spread) * (1.0 + tol);
+    let (d_lo, d_hi) = pk.number_sizes().diameter_range();
+    let lo = 0.5 * d_lo * (1.0 - tol);
+    let hi = 0.5 * d_hi * (1.0 + tol);
     if (lo..=hi).contains(&r) {
         Ok(())
     } else {
@@ -355,7 +356,7 @@ fn size(field: &dyn Fn() -> String, r: f64, pk: &PackingConfig) -> Check {
             field(),
             format!(
                 "= {}: must be in [{}, {}], the packing's sizes \
-                 (packing.particles.diameter_m, size_spread)",
+                 (packing.particles.diameter_m, size_spread, size_distribution)",
                 num(r, "m"),
                 num(lo, "m"),
                 num(hi, "m")

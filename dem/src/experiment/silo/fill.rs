@@ -7,6 +7,7 @@
 use super::geometry::{self, Geometry};
 use super::{measure, FillSummary, SiloCheckpoint, SiloObserver, Stage};
 use crate::config::silo::SiloConfig;
+use crate::config::size_distribution::NumberSizes;
 use crate::error::DemError;
 use crate::experiment::fill::{fill_cylinder, LOOSE_FRACTION};
 use crate::math::Vec3;
@@ -54,8 +55,7 @@ impl Rain {
         &self,
         world: &mut World,
         k: usize,
-        d: f64,
-        spread: f64,
+        sizes: &NumberSizes,
         seed: u64,
         g: &Geometry,
     ) -> usize {
@@ -64,7 +64,7 @@ impl Rain {
         if n == 0 {
             return 0;
         }
-        let cloud = fill_cylinder(n, d, spread, g.radius, seed.wrapping_add(k as u64));
+        let cloud = fill_cylinder(n, sizes, g.radius, seed.wrapping_add(k as u64));
         let z0 = self.release_z;
         for (x, r) in cloud.centres.iter().zip(&cloud.radii) {
             world.add_sphere(*x + Vec3::new(0.0, 0.0, z0), *r, 0);
@@ -188,7 +188,8 @@ pub fn run(c: &SiloConfig, obs: &mut dyn SiloObserver) -> Result<SiloCheckpoint,
     );
     let walls = geometry::build(&mut world, &g);
     let batches = count.div_ceil(rain.per_batch);
-    let mut released = rain.release(&mut world, 0, d, pk.particles.size_spread, s.seed, &g);
+    let sizes = pk.particles.number_sizes();
+    let mut released = rain.release(&mut world, 0, &sizes, s.seed, &g);
     let n = &c.base.run.numerics;
     let dt = if n.time_step_s > 0.0 {
         n.time_step_s
@@ -215,7 +216,7 @@ pub fn run(c: &SiloConfig, obs: &mut dyn SiloObserver) -> Result<SiloCheckpoint,
             continue;
         }
         if next < batches && highest_top(&world) < rain.release_z {
-            released += rain.release(&mut world, next, d, pk.particles.size_spread, s.seed, &g);
+            released += rain.release(&mut world, next, &sizes, s.seed, &g);
             next += 1;
             last_release_t = world.time;
             p.par = Par::auto(world.particles.len(), n.parallel_min_particles);
