@@ -20,7 +20,7 @@
 /**
  * ABI minor version: additions.
  */
-#define HB_ABI_VERSION_MINOR 1
+#define HB_ABI_VERSION_MINOR 2
 
 /**
  * ABI patch version: fixes.
@@ -380,6 +380,114 @@ typedef struct HbFastBridge {
 } HbFastBridge;
 
 /**
+ * Inputs of the two-sphere bond model for one bulk state (issue 14;
+ * `hygrobond_kernel::sizing_two::TwoSphereInputs` with the angle in
+ * degrees), as `hygrobond bond --geometry G --radius-ratio Q`.
+ */
+typedef struct HbTwoSphereInputs {
+  /**
+   * Bulk liquid saturation S (-).
+   */
+  double saturation;
+  /**
+   * Bulk porosity eps (-).
+   */
+  double porosity;
+  /**
+   * Contact angle delta (degrees), 0 <= delta < 90, the same on both spheres.
+   */
+  double contact_angle_deg;
+  /**
+   * Storage time t_storage (h).
+   */
+  double storage_time_h;
+  /**
+   * Crystallisation time t63 (h).
+   */
+  double t63_h;
+  /**
+   * Solubility L (g/g) of (14); 1 gives (13) (`hb_solubility` gives urea's).
+   */
+  double solubility;
+  /**
+   * Diameter d_ref (m) of the equal spheres at which (6)-(8) give the bulk
+   * F_pK: the bulk pressure is `p_K = F_pK gamma / d_ref` (a packing's
+   * Sauter mean diameter d32; the CLI takes the pair's larger diameter).
+   */
+  double reference_diameter_m;
+  /**
+   * `HB_GEOMETRY_LAPLACE_YOUNG` or `HB_GEOMETRY_TOROID`.
+   */
+  uint32_t geometry;
+  /**
+   * `HB_VALIDITY_STRICT` or `HB_VALIDITY_PERMISSIVE`.
+   */
+  uint32_t validity;
+} HbTwoSphereInputs;
+
+/**
+ * The two-sphere bond of one pair of radii at one gap (SI lengths; "a" and
+ * "b" are the spheres in the order given), as `hygrobond bond --geometry G
+ * --radius-ratio Q --json` (whose lengths are over the larger diameter:
+ * radii 0.5 and 0.5 Q, `reference_diameter_m` 1). The pair's values are 0
+ * when `bridge` is 0 (the gap lies past the rupture distance).
+ */
+typedef struct HbTwoSphereBond {
+  /**
+   * 1 if the pair has a bridge (and a bond), 0 past the rupture distance.
+   */
+  uint32_t bridge;
+  /**
+   * 1 if the saturation lay outside the model's validity range (permissive only).
+   */
+  uint32_t extrapolated;
+  /**
+   * Bulk F_pK (8) at a = 0, over `reference_diameter_m`.
+   */
+  double f_pk;
+  /**
+   * Mean filling angle (degrees), equation (2).
+   */
+  double mean_filling_angle_deg;
+  /**
+   * 1 - exp(-t_storage/t63) of (13)-(14).
+   */
+  double crystallisation_progress;
+  /**
+   * Rupture distance (m) of the pair: larger gaps get no bond.
+   */
+  double rupture_gap_m;
+  /**
+   * The pair's `F = F_pK d_L / d_ref` (over the larger diameter d_L).
+   */
+  double pair_f_pk;
+  /**
+   * Half filling angle on sphere a (degrees).
+   */
+  double filling_angle_a_deg;
+  /**
+   * Half filling angle on sphere b (degrees).
+   */
+  double filling_angle_b_deg;
+  /**
+   * Neck radius R2 (m), the meniscus's smallest radius.
+   */
+  double neck_radius_m;
+  /**
+   * Bond radius R_B = L R2 (1 - exp(-t/t63)) (m), (13)-(14).
+   */
+  double bond_radius_m;
+  /**
+   * Liquid volume of the bridge (m^3).
+   */
+  double liquid_volume_m3;
+  /**
+   * Capillary force over pi gamma d_L (-), attractive positive.
+   */
+  double force_over_pi_gamma_dl;
+} HbTwoSphereBond;
+
+/**
  * Success.
  */
 #define HB_OK 0
@@ -732,6 +840,26 @@ HbStatus hb_laplace_young_table_bridge(double radius_ratio,
                                        double gap_ratio,
                                        struct HbFastBridge *out,
                                        struct HbError *err);
+
+/**
+ * The two-sphere bond (issue 14) of radii `radius_a_m`, `radius_b_m` (m) at
+ * surface gap `gap_m` (m, negative: overlap) in the bulk state `inputs`:
+ * (2), (6)-(8) at the reference diameter for the bulk pressure, the
+ * Laplace-Young or two-radius toroidal bridge at the pair's gap, (13)-(14)
+ * on its neck radius, and the pair's rupture distance; as `hygrobond bond
+ * --geometry ... --radius-ratio ... --json` (`bridge` 0 past rupture).
+ * The Laplace-Young route solves the bridge and the rupture exactly (a
+ * shooting solve each, not the table's fast path). docs/size-distribution.md.
+ *
+ * # Safety
+ * Pointers are NULL or valid (a NULL `inputs` or `out` is `HB_ERR_NULL_POINTER`).
+ */
+HbStatus hb_two_sphere_bond(const struct HbTwoSphereInputs *inputs,
+                            double radius_a_m,
+                            double radius_b_m,
+                            double gap_m,
+                            struct HbTwoSphereBond *out,
+                            struct HbError *err);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -550,3 +550,149 @@ pub fn laplace_young_table_bridge(
         },
     })
 }
+
+/// Inputs of the two-sphere bond model for one bulk state (issue 14;
+/// `hygrobond_kernel::sizing_two::TwoSphereInputs` with the angle in
+/// degrees), as `hygrobond bond --geometry G --radius-ratio Q`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HbTwoSphereInputs {
+    /// Bulk liquid saturation S (-).
+    pub saturation: f64,
+    /// Bulk porosity eps (-).
+    pub porosity: f64,
+    /// Contact angle delta (degrees), 0 <= delta < 90, the same on both spheres.
+    pub contact_angle_deg: f64,
+    /// Storage time t_storage (h).
+    pub storage_time_h: f64,
+    /// Crystallisation time t63 (h).
+    pub t63_h: f64,
+    /// Solubility L (g/g) of (14); 1 gives (13) (`hb_solubility` gives urea's).
+    pub solubility: f64,
+    /// Diameter d_ref (m) of the equal spheres at which (6)-(8) give the bulk
+    /// F_pK: the bulk pressure is `p_K = F_pK gamma / d_ref` (a packing's
+    /// Sauter mean diameter d32; the CLI takes the pair's larger diameter).
+    pub reference_diameter_m: f64,
+    /// `HB_GEOMETRY_LAPLACE_YOUNG` or `HB_GEOMETRY_TOROID`.
+    pub geometry: u32,
+    /// `HB_VALIDITY_STRICT` or `HB_VALIDITY_PERMISSIVE`.
+    pub validity: u32,
+}
+
+/// The two-sphere bond of one pair of radii at one gap (SI lengths; "a" and
+/// "b" are the spheres in the order given), as `hygrobond bond --geometry G
+/// --radius-ratio Q --json` (whose lengths are over the larger diameter:
+/// radii 0.5 and 0.5 Q, `reference_diameter_m` 1). The pair's values are 0
+/// when `bridge` is 0 (the gap lies past the rupture distance).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HbTwoSphereBond {
+    /// 1 if the pair has a bridge (and a bond), 0 past the rupture distance.
+    pub bridge: u32,
+    /// 1 if the saturation lay outside the model's validity range (permissive only).
+    pub extrapolated: u32,
+    /// Bulk F_pK (8) at a = 0, over `reference_diameter_m`.
+    pub f_pk: f64,
+    /// Mean filling angle (degrees), equation (2).
+    pub mean_filling_angle_deg: f64,
+    /// 1 - exp(-t_storage/t63) of (13)-(14).
+    pub crystallisation_progress: f64,
+    /// Rupture distance (m) of the pair: larger gaps get no bond.
+    pub rupture_gap_m: f64,
+    /// The pair's `F = F_pK d_L / d_ref` (over the larger diameter d_L).
+    pub pair_f_pk: f64,
+    /// Half filling angle on sphere a (degrees).
+    pub filling_angle_a_deg: f64,
+    /// Half filling angle on sphere b (degrees).
+    pub filling_angle_b_deg: f64,
+    /// Neck radius R2 (m), the meniscus's smallest radius.
+    pub neck_radius_m: f64,
+    /// Bond radius R_B = L R2 (1 - exp(-t/t63)) (m), (13)-(14).
+    pub bond_radius_m: f64,
+    /// Liquid volume of the bridge (m^3).
+    pub liquid_volume_m3: f64,
+    /// Capillary force over pi gamma d_L (-), attractive positive.
+    pub force_over_pi_gamma_dl: f64,
+}
+
+/// The kernel's `TwoSphereSizer` of a bulk state, then `pair` and
+/// `rupture_gap_m` of radii `radius_a_m`, `radius_b_m` (m) at surface gap
+/// `gap_m` (m, negative: overlap): the CLI's conversions, so its bits.
+pub fn two_sphere_bond(
+    inputs: &HbTwoSphereInputs,
+    radius_a_m: f64,
+    radius_b_m: f64,
+    gap_m: f64,
+) -> Result<HbTwoSphereBond, ApiError> {
+    use hygrobond_kernel::sizing_two::{BridgeGeometry, TwoSphereInputs, TwoSphereSizer};
+    let geometry = match inputs.geometry {
+        HB_GEOMETRY_LAPLACE_YOUNG => BridgeGeometry::LaplaceYoung,
+        HB_GEOMETRY_TOROID => BridgeGeometry::Toroid,
+        g => {
+            return Err(ApiError::invalid_choice(
+                "geometry",
+                g as f64,
+                "0 (laplace-young) or 1 (toroid)",
+            ))
+        }
+    };
+    let policy = validity(inputs.validity)?;
+    let sizer = TwoSphereSizer::new(
+        TwoSphereInputs {
+            saturation: inputs.saturation,
+            porosity: inputs.porosity,
+            contact_angle_rad: contact_angle(inputs.contact_angle_deg)?,
+            storage_time_h: inputs.storage_time_h,
+            t63_h: inputs.t63_h,
+            solubility: inputs.solubility,
+            reference_diameter_m: inputs.reference_diameter_m,
+            geometry,
+        },
+        policy,
+    )?;
+    // Any finite gap (negative: overlap); the kernel's solvers bound it further.
+    let gap = check(
+        "gap_m",
+        gap_m,
+        ValidRange::open(f64::NEG_INFINITY, f64::INFINITY),
+    )?;
+    let pair = sizer.pair(radius_a_m, radius_b_m, gap)?;
+    let rupture = sizer.rupture_gap_m(radius_a_m, radius_b_m)?;
+    let mut out = HbTwoSphereBond {
+        extrapolated: sizer.extrapolated as u32,
+        f_pk: sizer.f_pk,
+        mean_filling_angle_deg: sizer.mean_filling_angle_rad.to_degrees(),
+        crystallisation_progress: sizer.radius_factor / inputs.solubility,
+        rupture_gap_m: rupture,
+        ..HbTwoSphereBond::default()
+    };
+    if let Some(p) = pair {
+        out.bridge = 1;
+        out.pair_f_pk = p.pair_f_pk;
+        out.filling_angle_a_deg = p.filling_angle_a_rad.to_degrees();
+        out.filling_angle_b_deg = p.filling_angle_b_rad.to_degrees();
+        out.neck_radius_m = p.neck_radius_m;
+        out.bond_radius_m = p.bond_radius_m;
+        out.liquid_volume_m3 = p.liquid_volume_m3;
+        out.force_over_pi_gamma_dl = p.force_over_pi_gamma_dl;
+    }
+    Ok(out)
+}
+
+/// `hygrobond bond --geometry G --radius-ratio Q --gap-ratio A --json`'s
+/// route: [`two_sphere_bond`] of the larger sphere of diameter 1 (radius
+/// 0.5) and the smaller of radius `0.5 Q`, `reference_diameter_m` set to 1
+/// (the given one is ignored), so every length is over the larger diameter
+/// and the pair's pressure is the bulk's. `Q` is checked as the CLI does.
+pub fn two_sphere_bond_of_ratio(
+    inputs: &HbTwoSphereInputs,
+    radius_ratio: f64,
+    gap_ratio: f64,
+) -> Result<HbTwoSphereBond, ApiError> {
+    let q = check("radius_ratio", radius_ratio, ly::solve::RADIUS_RATIO_RANGE)?;
+    let inputs = HbTwoSphereInputs {
+        reference_diameter_m: 1.0,
+        ..*inputs
+    };
+    two_sphere_bond(&inputs, 0.5, 0.5 * q, gap_ratio)
+}

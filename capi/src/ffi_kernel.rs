@@ -4,10 +4,10 @@
 
 use crate::api::{
     self, HbBulkState, HbCubicRoot, HbFastBridge, HbRadii, HbRupture, HbToroidalBridge,
-    HbTwoSphereBridge,
+    HbTwoSphereBond, HbTwoSphereBridge, HbTwoSphereInputs,
 };
 use crate::error::HbStatus;
-use crate::{scalar, HbError};
+use crate::{scalar, ApiError, HbError};
 
 // Written out (not by a macro) so that cbindgen, which does not expand macros, sees them.
 
@@ -327,5 +327,32 @@ pub unsafe extern "C" fn hb_laplace_young_table_bridge(
 ) -> HbStatus {
     scalar(err, out, || {
         api::laplace_young_table_bridge(radius_ratio, contact_angle_deg, f_pk, gap_ratio)
+    })
+}
+
+/// The two-sphere bond (issue 14) of radii `radius_a_m`, `radius_b_m` (m) at
+/// surface gap `gap_m` (m, negative: overlap) in the bulk state `inputs`:
+/// (2), (6)-(8) at the reference diameter for the bulk pressure, the
+/// Laplace-Young or two-radius toroidal bridge at the pair's gap, (13)-(14)
+/// on its neck radius, and the pair's rupture distance; as `hygrobond bond
+/// --geometry ... --radius-ratio ... --json` (`bridge` 0 past rupture).
+/// The Laplace-Young route solves the bridge and the rupture exactly (a
+/// shooting solve each, not the table's fast path). docs/size-distribution.md.
+///
+/// # Safety
+/// Pointers are NULL or valid (a NULL `inputs` or `out` is `HB_ERR_NULL_POINTER`).
+#[no_mangle]
+pub unsafe extern "C" fn hb_two_sphere_bond(
+    inputs: *const HbTwoSphereInputs,
+    radius_a_m: f64,
+    radius_b_m: f64,
+    gap_m: f64,
+    out: *mut HbTwoSphereBond,
+    err: *mut HbError,
+) -> HbStatus {
+    scalar(err, out, || {
+        // SAFETY: the caller passes NULL or a pointer to a readable HbTwoSphereInputs.
+        let inputs = unsafe { inputs.as_ref() }.ok_or_else(|| ApiError::null("inputs"))?;
+        api::two_sphere_bond(inputs, radius_a_m, radius_b_m, gap_m)
     })
 }

@@ -34,7 +34,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 /// ABI major version: incompatible changes.
 pub const HB_ABI_VERSION_MAJOR: u32 = 1;
 /// ABI minor version: additions.
-pub const HB_ABI_VERSION_MINOR: u32 = 1;
+pub const HB_ABI_VERSION_MINOR: u32 = 2;
 /// ABI patch version: fixes.
 pub const HB_ABI_VERSION_PATCH: u32 = 0;
 

@@ -513,3 +513,123 @@ fn status_names_are_static_strings() {
         HB_ABI_VERSION_MAJOR << 16 | HB_ABI_VERSION_MINOR << 8 | HB_ABI_VERSION_PATCH
     );
 }
+
+impl Numbers for HbTwoSphereBond {
+    fn numbers(&self) -> Vec<f64> {
+        let (a, b, c) = (self.f_pk, self.mean_filling_angle_deg, self.pair_f_pk);
+        let (d, e) = (self.crystallisation_progress, self.rupture_gap_m);
+        let (f, g) = (self.filling_angle_a_deg, self.filling_angle_b_deg);
+        let (h, i) = (self.neck_radius_m, self.bond_radius_m);
+        let (j, k) = (self.liquid_volume_m3, self.force_over_pi_gamma_dl);
+        vec![a, b, c, d, e, f, g, h, i, j, k]
+    }
+}
+
+fn valid_two_sphere_inputs(geometry: u32, validity: u32) -> HbTwoSphereInputs {
+    HbTwoSphereInputs {
+        // 0.1, not 0.3: at 0.3 and 20 deg the bulk F_pK is negative, outside
+        // the two-sphere solvers' range (the CLI rejects it as well).
+        saturation: 0.1,
+        porosity: 0.46,
+        contact_angle_deg: 20.0,
+        storage_time_h: 12.0,
+        t63_h: 12.0,
+        solubility: 1.0,
+        reference_diameter_m: 1.0e-3,
+        geometry,
+        validity,
+    }
+}
+
+/// `hb_two_sphere_bond`: each input field over the special values with every
+/// geometry code (2 and u32::MAX invalid) and validity code (2 invalid), then
+/// every combination of special radii and gap with both geometries; NULL
+/// `inputs` and `out` are errors, a NULL `err` is allowed.
+#[test]
+fn two_sphere_bond_on_special_inputs_radii_and_gaps() {
+    let setters: [fn(&mut HbTwoSphereInputs, f64); 7] = [
+        |i, v| i.saturation = v,
+        |i, v| i.porosity = v,
+        |i, v| i.contact_angle_deg = v,
+        |i, v| i.storage_time_h = v,
+        |i, v| i.t63_h = v,
+        |i, v| i.solubility = v,
+        |i, v| i.reference_diameter_m = v,
+    ];
+    let (ra, rb, gap) = (0.5e-3, 0.3e-3, 1.0e-5);
+    for g in CHOICES {
+        for validity in [0, 1, 2] {
+            let (mut ok, mut failed) = (0, 0);
+            for set in &setters {
+                for &v in &SPECIAL {
+                    let mut inputs = valid_two_sphere_inputs(g, validity);
+                    set(&mut inputs, v);
+                    let mut out = HbTwoSphereBond::default();
+                    let mut err = blank();
+                    // SAFETY: valid pointers to locals.
+                    let s = unsafe { hb_two_sphere_bond(&inputs, ra, rb, gap, &mut out, &mut err) };
+                    assess("hb_two_sphere_bond", &[v], s, &out, &err);
+                    if s == HB_OK {
+                        ok += 1
+                    } else {
+                        failed += 1
+                    }
+                }
+            }
+            if g < 2 && validity < 2 {
+                assert!(
+                    ok > 0 && failed > 0,
+                    "geometry {g}, validity {validity}: {ok} ok, {failed} failed"
+                );
+            } else {
+                assert_eq!(
+                    ok, 0,
+                    "invalid code (geometry {g}, validity {validity}) accepted"
+                );
+            }
+        }
+    }
+    for g in [HB_GEOMETRY_LAPLACE_YOUNG, HB_GEOMETRY_TOROID] {
+        // Radii of the special values (0.3, 12 m) are bridged at the bulk
+        // pressure of d_ref = 1 m; with 1 mm their pressure lies past F_pK's range.
+        let inputs = HbTwoSphereInputs {
+            reference_diameter_m: 1.0,
+            ..valid_two_sphere_inputs(g, HB_VALIDITY_STRICT)
+        };
+        let (ok, failed) = scalar_grid!(
+            hb_two_sphere_bond,
+            HbTwoSphereBond,
+            3,
+            |a| &inputs,
+            a[0],
+            a[1],
+            a[2]
+        );
+        assert!(
+            ok > 0 && failed > 0,
+            "geometry {g}: {ok} ok, {failed} failed"
+        );
+    }
+    let inputs = valid_two_sphere_inputs(HB_GEOMETRY_TOROID, HB_VALIDITY_STRICT);
+    let mut out = HbTwoSphereBond::default();
+    let mut err = blank();
+    unsafe {
+        assert_eq!(
+            hb_two_sphere_bond(null(), ra, rb, gap, &mut out, &mut err),
+            HB_ERR_NULL_POINTER
+        );
+        assert_eq!(err.status, HB_ERR_NULL_POINTER);
+        assert_eq!(
+            hb_two_sphere_bond(&inputs, ra, rb, gap, null_mut(), null_mut()),
+            HB_ERR_NULL_POINTER
+        );
+        assert_eq!(
+            hb_two_sphere_bond(&inputs, ra, rb, gap, &mut out, null_mut()),
+            HB_OK
+        );
+        assert_eq!(
+            out.bridge, 1,
+            "a 10 um gap between 0.6 and 1 mm spheres is bridged"
+        );
+    }
+}

@@ -320,3 +320,72 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    // Each Laplace-Young case is two exact solves (~0.2 ms): 64 cases.
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// `hb_two_sphere_bond` is the kernel's `TwoSphereSizer::new(..).pair(..)`
+    /// and `.rupture_gap_m(..)` bit for bit, or fails with the kernel's status.
+    #[test]
+    fn two_sphere_bond_is_the_kernels(
+        toroid in any::<bool>(), permissive in any::<bool>(),
+        s in 0.01f64..0.25, eps in 0.3f64..0.6, delta in 0.0f64..45.0,
+        t in 0.0f64..48.0, t63 in 1.0f64..48.0, l in 0.2f64..1.5,
+        d_ref in 1.0e-4f64..2.0e-3, ra in 1.0e-4f64..1.0e-3, rb in 1.0e-4f64..1.0e-3,
+        gap in -2.0e-5f64..2.0e-4,
+    ) {
+        use hygrobond_kernel::sizing_two::{BridgeGeometry, TwoSphereInputs, TwoSphereSizer};
+        let c_in = HbTwoSphereInputs {
+            saturation: s, porosity: eps, contact_angle_deg: delta, storage_time_h: t,
+            t63_h: t63, solubility: l, reference_diameter_m: d_ref,
+            geometry: if toroid { HB_GEOMETRY_TOROID } else { HB_GEOMETRY_LAPLACE_YOUNG },
+            validity: if permissive { HB_VALIDITY_PERMISSIVE } else { HB_VALIDITY_STRICT },
+        };
+        let mut c = HbTwoSphereBond::default();
+        let status = unsafe { hb_two_sphere_bond(&c_in, ra, rb, gap, &mut c, null_mut()) };
+        let kernel = || -> Result<_, hygrobond_kernel::KernelError> {
+            let sizer = TwoSphereSizer::new(
+                TwoSphereInputs {
+                    saturation: s, porosity: eps, contact_angle_rad: delta.to_radians(),
+                    storage_time_h: t, t63_h: t63, solubility: l, reference_diameter_m: d_ref,
+                    geometry: if toroid { BridgeGeometry::Toroid } else { BridgeGeometry::LaplaceYoung },
+                },
+                if permissive { Validity::Permissive } else { Validity::Strict },
+            )?;
+            let pair = sizer.pair(ra, rb, gap)?;
+            Ok((sizer, pair, sizer.rupture_gap_m(ra, rb)?))
+        };
+        let (sizer, pair, rupture) = match kernel() {
+            Ok(k) => k,
+            Err(e) => {
+                prop_assert_eq!(status, status_of(&e));
+                return Ok(());
+            }
+        };
+        prop_assert_eq!(status, HB_OK);
+        let bits = |x: f64| x.to_bits();
+        prop_assert_eq!(c.extrapolated, sizer.extrapolated as u32);
+        prop_assert_eq!(bits(c.f_pk), bits(sizer.f_pk));
+        prop_assert_eq!(bits(c.mean_filling_angle_deg), bits(sizer.mean_filling_angle_rad.to_degrees()));
+        prop_assert_eq!(bits(c.crystallisation_progress), bits(sizer.radius_factor / l));
+        prop_assert_eq!(bits(c.rupture_gap_m), bits(rupture));
+        match pair {
+            Some(p) => {
+                prop_assert_eq!(c.bridge, 1);
+                prop_assert_eq!(bits(c.pair_f_pk), bits(p.pair_f_pk));
+                prop_assert_eq!(bits(c.filling_angle_a_deg), bits(p.filling_angle_a_rad.to_degrees()));
+                prop_assert_eq!(bits(c.filling_angle_b_deg), bits(p.filling_angle_b_rad.to_degrees()));
+                prop_assert_eq!(bits(c.neck_radius_m), bits(p.neck_radius_m));
+                prop_assert_eq!(bits(c.bond_radius_m), bits(p.bond_radius_m));
+                prop_assert_eq!(bits(c.liquid_volume_m3), bits(p.liquid_volume_m3));
+                prop_assert_eq!(bits(c.force_over_pi_gamma_dl), bits(p.force_over_pi_gamma_dl));
+            }
+            None => {
+                prop_assert_eq!(c.bridge, 0);
+                prop_assert_eq!(c.neck_radius_m, 0.0);
+                prop_assert_eq!(c.bond_radius_m, 0.0);
+            }
+        }
+    }
+}

@@ -28,6 +28,8 @@ Equations (numbers as in the paper):
                             (docs/laplace-young.md; issue 14)
 ``laplace_young_table_bridge`` Laplace-Young from the kernel's table
                             (the fast path, within 1e-5 rad)
+``two_sphere_bond``         (2)-(14) for two spheres, toroid or
+                            Laplace-Young, as ``hygrobond bond --geometry``
 ``saturation_from_volumes`` (1)
 ``moisture_content``        (15)
 ``saturation_from_moisture`` (16)
@@ -47,6 +49,7 @@ from . import _native
 __all__ = [
     "ABI_VERSION", "BondSizer", "bulk_state", "toroidal_bridge", "toroidal_rupture",
     "cubic_filling_angle", "bridge_radii", "two_sphere_bridge", "laplace_young_table_bridge",
+    "two_sphere_bond",
     "sorption_moisture_content",
     "saturation_from_moisture", "saturation_from_volumes", "moisture_content",
     "water_density", "water_surface_tension", "solubility", "bond_radius",
@@ -223,6 +226,60 @@ def two_sphere_bridge(gap_ratio, radius_ratio=1.0, contact_angle_deg=0.0, f_pk=N
             "filling_angle_large_deg": b_l, "filling_angle_small_deg": b_s,
             "neck_radius_over_dp": neck, "volume_over_dp3": vol,
             "force_over_pi_gamma_dp": force, "rupture_gap_ratio": rupture}
+
+
+def two_sphere_bond(*, saturation, porosity, gap_ratio, storage_time_h, t63_h,
+                    contact_angle_deg=0.0, solubility=None, temperature_c=None,
+                    geometry="toroid", radius_ratio=1.0, validity="strict"):
+    """The bond model (2)-(14) for two unequal spheres (issue 14), as
+    ``hygrobond bond --geometry GEOMETRY --radius-ratio Q --json`` (keywords
+    named as its flags, ``validity="permissive"`` for ``--permissive``; every
+    argument but the two choices broadcasts as a numpy array).
+
+    The chain: the mean filling angle (2) with C_delta (4) and the bulk
+    pressure F_pK (6)-(8) at a = 0 of equal spheres of the larger diameter
+    dp; the stable bridge on that isobar at the gap ``gap_ratio`` = a/dp
+    between the larger sphere and the smaller one of ``radius_ratio`` Q =
+    R_small/R_large (0.01-1), with ``geometry`` ``"toroid"`` (the circular
+    meniscus for two radii, (6)-(8) at Q = 1) or ``"laplace-young"`` (the
+    exact axisymmetric meniscus); the bond radius (13)-(14)
+    R_B = L R2 (1 - exp(-t/t63)) on its neck radius R2. ``solubility`` (g/g)
+    and ``temperature_c`` (urea, Table 3) exclude each other; neither gives
+    L = 1, (13). Lengths are over the larger diameter dp
+    (docs/size-distribution.md; the C ABI's ``hb_two_sphere_bond`` takes SI
+    radii and a reference diameter instead).
+
+    Returns the CLI's keys: ``f_pk``, ``mean_filling_angle_deg``,
+    ``rupture_gap_ratio``, ``solubility``, ``crystallisation_progress``,
+    ``bridge`` (False past the rupture distance, where the pair's values are
+    None/NaN), ``filling_angle_deg`` (the larger sphere's),
+    ``filling_angle_large_deg``, ``filling_angle_small_deg``,
+    ``liquid_bridge_radius_over_dp`` (R2/dp), ``bond_radius_over_dp``,
+    ``volume_over_dp3``, ``extrapolated``, and the inputs. The numbers are
+    the CLI's, bit for bit (the same compiled kernel).
+    """
+    if solubility is not None and temperature_c is not None:
+        raise ValueError("solubility and temperature_c exclude each other: give one")
+    g = _choice("geometry", geometry, _GEOMETRIES)
+    v = _choice("validity", validity, _VALIDITIES)
+    if temperature_c is not None:
+        L = _vectorised(_native.solubility, (temperature_c,))  # Table 3, as solubility()
+    else:
+        L = 1.0 if solubility is None else solubility
+    outs = _vectorised(_native.two_sphere_bond,
+                       (saturation, porosity, contact_angle_deg, storage_time_h, t63_h, L,
+                        radius_ratio, gap_ratio), (g, v), bools=(0, 1))
+    bridge, extrapolated, f, beta_bar, progress, rupture, b_l, b_s, neck, rb, vol = outs
+    b_l, b_s, neck, rb, vol = _no_bridge_nan(bridge, b_l, b_s, neck, rb, vol)
+    return {"saturation": saturation, "porosity": porosity, "gap_ratio": gap_ratio,
+            "storage_time_h": storage_time_h, "t63_h": t63_h, "geometry": geometry,
+            "radius_ratio": radius_ratio, "contact_angle_deg": contact_angle_deg,
+            "f_pk": f, "mean_filling_angle_deg": beta_bar, "rupture_gap_ratio": rupture,
+            "solubility": L, "crystallisation_progress": progress, "bridge": bridge,
+            "filling_angle_deg": b_l, "filling_angle_large_deg": b_l,
+            "filling_angle_small_deg": b_s, "liquid_bridge_radius_over_dp": neck,
+            "bond_radius_over_dp": rb, "volume_over_dp3": vol, "extrapolated": extrapolated,
+            "validity": validity}
 
 
 def laplace_young_table_bridge(gap_ratio, radius_ratio=1.0, contact_angle_deg=0.0, f_pk=2.0):

@@ -58,6 +58,21 @@ def two_sphere_bridge(gap_ratio: ArrayLike, radius_ratio: ArrayLike = ...,
     neck_radius_over_dp, volume_over_dp3, force_over_pi_gamma_dp,
     rupture_gap_ratio (None/NaN past rupture)."""
 
+def two_sphere_bond(*, saturation: ArrayLike, porosity: ArrayLike, gap_ratio: ArrayLike,
+                    storage_time_h: ArrayLike, t63_h: ArrayLike,
+                    contact_angle_deg: ArrayLike = ..., solubility: Optional[ArrayLike] = ...,
+                    temperature_c: Optional[ArrayLike] = ..., geometry: Geometry = ...,
+                    radius_ratio: ArrayLike = ..., validity: Validity = ...) -> Dict[str, Any]:
+    """(2)-(14) for two spheres (Q = R_small/R_large, lengths over the larger
+    diameter): (2), (4), (6)-(8) for the bulk F_pK, the toroid or
+    Laplace-Young bridge at the gap, (13)-(14) on its neck radius; as
+    `hygrobond bond --geometry ... --radius-ratio Q --json`: f_pk,
+    mean_filling_angle_deg, rupture_gap_ratio, solubility,
+    crystallisation_progress, bridge, filling_angle_deg,
+    filling_angle_large_deg, filling_angle_small_deg,
+    liquid_bridge_radius_over_dp, bond_radius_over_dp, volume_over_dp3,
+    extrapolated (None/NaN past rupture), and the inputs."""
+
 def laplace_young_table_bridge(gap_ratio: ArrayLike, radius_ratio: ArrayLike = ...,
                                contact_angle_deg: ArrayLike = ...,
                                f_pk: ArrayLike = ...) -> Dict[str, Any]:

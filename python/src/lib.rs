@@ -280,6 +280,60 @@ fn laplace_young_bridge_for_volume<'py>(
     })
 }
 
+/// Two-sphere bond (`hygrobond bond --geometry ... --radius-ratio Q --json`,
+/// lengths over the larger diameter): (bridge, extrapolated, f_pk,
+/// mean_filling_angle_deg, crystallisation_progress, rupture_gap_ratio,
+/// filling_angle_large_deg, filling_angle_small_deg, neck_radius_over_dp,
+/// bond_radius_over_dp, volume_over_dp3).
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn two_sphere_bond<'py>(
+    py: Python<'py>,
+    s: Arr<'py>,
+    eps: Arr<'py>,
+    delta: Arr<'py>,
+    t: Arr<'py>,
+    t63: Arr<'py>,
+    l: Arr<'py>,
+    q: Arr<'py>,
+    gap: Arr<'py>,
+    geometry: u32,
+    validity: u32,
+) -> PyResult<[Out<'py>; 11]> {
+    map(
+        py,
+        [&s, &eps, &delta, &t, &t63, &l, &q, &gap],
+        0,
+        |[s, eps, delta, t, t63, l, q, gap]| {
+            let inputs = api::HbTwoSphereInputs {
+                saturation: s,
+                porosity: eps,
+                contact_angle_deg: delta,
+                storage_time_h: t,
+                t63_h: t63,
+                solubility: l,
+                reference_diameter_m: 1.0,
+                geometry,
+                validity,
+            };
+            let b = api::two_sphere_bond_of_ratio(&inputs, q, gap)?;
+            Ok([
+                flag(b.bridge),
+                flag(b.extrapolated),
+                b.f_pk,
+                b.mean_filling_angle_deg,
+                b.crystallisation_progress,
+                b.rupture_gap_m,
+                b.filling_angle_a_deg,
+                b.filling_angle_b_deg,
+                b.neck_radius_m,
+                b.bond_radius_m,
+                b.liquid_volume_m3,
+            ])
+        },
+    )
+}
+
 /// Laplace-Young bridge from the kernel's table (the fast path):
 /// (bridge, exact, filling_angle_large_deg, filling_angle_small_deg,
 /// neck_radius_over_dp, force_over_pi_gamma_dp, rupture_gap_ratio).
@@ -497,6 +551,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(two_sphere_bridge, m)?)?;
     m.add_function(wrap_pyfunction!(laplace_young_bridge_for_volume, m)?)?;
     m.add_function(wrap_pyfunction!(laplace_young_table_bridge, m)?)?;
+    m.add_function(wrap_pyfunction!(two_sphere_bond, m)?)?;
     m.add_function(wrap_pyfunction!(sorption_moisture_content, m)?)?;
     m.add_function(wrap_pyfunction!(saturation_from_moisture, m)?)?;
     m.add_function(wrap_pyfunction!(saturation_from_volumes, m)?)?;

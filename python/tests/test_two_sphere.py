@@ -190,3 +190,61 @@ def test_table_bridge_arrays_broadcast_and_reject_out_of_table_inputs():
                          ({"gap_ratio": float("nan")}, "gap_ratio")]:
         with pytest.raises(ValueError, match=name):
             hygrobond.laplace_young_table_bridge(**{"gap_ratio": 0.01, **kwargs})
+
+
+BOND_KEYS = ["f_pk", "mean_filling_angle_deg", "rupture_gap_ratio", "solubility",
+             "crystallisation_progress", "bridge", "filling_angle_deg", "filling_angle_large_deg",
+             "filling_angle_small_deg", "liquid_bridge_radius_over_dp", "bond_radius_over_dp",
+             "volume_over_dp3", "extrapolated", "geometry", "radius_ratio", "validity"]
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.sampled_from(["laplace-young", "toroid"]), st.booleans(), st.floats(0.2, 1.0),
+       st.floats(0.0, 45.0), st.floats(0.005, 0.7), st.floats(0.3, 0.6), st.floats(0.0, 48.0),
+       st.floats(0.5, 48.0), st.one_of(st.none(), st.floats(0.2, 1.5)),
+       st.one_of(st.none(), st.floats(0.0, 100.0)), st.floats(-0.03, 0.25))
+def test_two_sphere_bond_is_the_cli_bond(geometry, permissive, q, delta, s, eps, t, t63, l,
+                                         temp, gap):
+    if l is not None and temp is not None:
+        temp = None
+    args = ["--geometry", geometry, "--radius-ratio", repr(q), "--contact-angle-deg", repr(delta),
+            "--saturation", repr(s), "--porosity", repr(eps), "--storage-time-h", repr(t),
+            "--t63-h", repr(t63), "--gap-ratio", repr(gap)]
+    if l is not None:
+        args += ["--solubility", repr(l)]
+    if temp is not None:
+        args += ["--temperature-c", repr(temp)]
+    if permissive:
+        args += ["--permissive"]
+    kw = dict(saturation=s, porosity=eps, gap_ratio=gap, storage_time_h=t, t63_h=t63,
+              contact_angle_deg=delta, solubility=l, temperature_c=temp, geometry=geometry,
+              radius_ratio=q, validity="permissive" if permissive else "strict")
+    try:
+        got = hygrobond.two_sphere_bond(**kw)
+    except ValueError:
+        got = None
+    want = run_cli("bond", *args)
+    if got is None:
+        assert want is None, "the CLI accepted what the package rejected"
+        return
+    assert want is not None, "the package accepted what the CLI rejected"
+    for key in BOND_KEYS:
+        assert same(got[key], want[key]), (key, got[key], want[key])
+    # The array call (broadcast against a (2, 1) gap array) is the scalar call.
+    arr = hygrobond.two_sphere_bond(**{**kw, "gap_ratio": [[gap], [gap]], "radius_ratio": [q]})
+    for key in BOND_KEYS[:3] + BOND_KEYS[4:5] + BOND_KEYS[6:12]:
+        v = got[key]
+        assert arr[key].shape == (2, 1), key
+        assert all(same(float(x), v) if v is not None else math.isnan(x)
+                   for x in arr[key].ravel()), key
+    assert arr["bridge"].dtype == np.bool_ and bool(arr["bridge"][0, 0]) == got["bridge"]
+
+
+def test_two_sphere_bond_checks_its_choices():
+    kw = dict(saturation=0.3, porosity=0.46, gap_ratio=0.01, storage_time_h=12.0, t63_h=12.0)
+    with pytest.raises(ValueError, match="geometry"):
+        hygrobond.two_sphere_bond(**kw, geometry="sphere")
+    with pytest.raises(ValueError, match="exclude"):
+        hygrobond.two_sphere_bond(**kw, solubility=1.0, temperature_c=20.0)
+    with pytest.raises(ValueError, match="radius_ratio"):
+        hygrobond.two_sphere_bond(**kw, radius_ratio=1.5)
