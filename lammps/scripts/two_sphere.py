@@ -11,7 +11,10 @@ Writes (into reference-data/ by default, and records them in MANIFEST.toml there
   lammps_two_sphere.csv         per case and step: force and torque on both spheres, the
                                 bond's normal force and state (0 intact, 1 tension, 2 shear)
   lammps_bond_creation.csv      bonds that fix hygrobond/create sized from a pair's gap
-                                through the C ABI: R_B, k_N, k_T per pair
+                                through the C ABI: R_B, k_N, k_T per pair, in three runs
+                                (CREATION_RUNS): d_ref given (equal pairs on the paper's
+                                route, unequal ones on the two-radius toroid), d_ref the
+                                group's Sauter mean (every pair two-sphere), Laplace-Young
 
 Kinematics are prescribed: `fix move linear` (x = x0 + v (k dt), LAMMPS's own formula),
 constant angular velocities set with `set atom ... omega` and no integrator, so each
@@ -223,12 +226,17 @@ def read_dump(path):
 
 # Bond creation: pairs (r_i, r_j, gap/dp-ish gap in m) sized by fix hygrobond/create.
 CREATION = [(0.003, 0.003, g) for g in (-1e-5, 0.0, 1e-6, 3e-5, 1e-4, 2.9e-4, 3.1e-4)] + [
-    (0.003, 0.0027, 5e-5), (0.0033, 0.003, -2e-6)]
+    (0.003, 0.0027, 5e-5), (0.0033, 0.003, -2e-6), (0.003, 0.0015, 2e-5), (0.0015, 0.003, 1e-4),
+    (0.003, 0.001, 2.5e-4)]
+# (run, extra fix keywords): the reference diameter given, the default (the group's Sauter
+# mean), and the Laplace-Young bridge (every pair on the two-sphere route)
+CREATION_RUNS = [("given", "reference_diameter_m 0.006"), ("sauter", ""),
+                 ("laplace_young", "geometry laplace-young reference_diameter_m 0.006")]
 MOISTURE = dict(saturation=0.3, porosity=0.42, contact_angle_deg=0.0, storage_time_h=12.0,
                 t63_h=12.0, solubility=1.0, range_over_dp=0.05, youngs_modulus_pa=E)
 
 
-def run_creation(workdir):
+def run_creation(workdir, run, extra):
     """Each pair alone along x, far from the others; returns the created bonds."""
     atoms, pairs = [], []
     for k, (ri, rj, gap) in enumerate(CREATION):
@@ -248,7 +256,8 @@ def run_creation(workdir):
         "bond_style hygrobond", "bond_coeff 1 %s %s" % (fmt(STRENGTH), fmt(STRENGTH)),
         "special_bonds lj/coul 1 1 1", "pair_style zero 0.02", "pair_coeff * *",
         "comm_modify vel yes cutoff 0.03",
-        "fix create all hygrobond/create " + " ".join("%s %s" % kv for kv in MOISTURE.items()),
+        "fix create all hygrobond/create " + " ".join("%s %s" % kv for kv in MOISTURE.items())
+        + " " + extra,
         "dump d all custom 1 %s id d2_hb_bond[%d] d2_hb_bond[%d] d2_hb_bond[%d]"
         % (dump, COUNTS + 14, COUNTS + 15, COUNTS + 16),
         "dump_modify d format float %.17g sort id", "run 0",
@@ -256,6 +265,7 @@ def run_creation(workdir):
     L = lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
     L.commands_list(cmds)
     nb = L.get_natoms() and L.extract_global("nbonds")
+    d_ref = L.extract_fix("create", 0, 0)  # global scalar: the reference diameter
     L.close()
     with open(dump) as f:
         lines = f.read().split("\n")
@@ -269,7 +279,7 @@ def run_creation(workdir):
     for k, (ri, rj, gap) in enumerate(CREATION):
         rb, kn, kt = vals[2 * k + 1]
         xi, xj = atoms[2 * k][2], atoms[2 * k + 1][2]
-        rows.append(dict(pair=k, r_i=ri, r_j=rj, gap=gap, x_i_x=xi[0], x_i_y=xi[1], x_i_z=xi[2],
+        rows.append(dict(run=run, pair=k, reference_diameter_m=d_ref, r_i=ri, r_j=rj, gap=gap, x_i_x=xi[0], x_i_y=xi[1], x_i_z=xi[2],
                          x_j_x=xj[0], x_j_y=xj[1], x_j_z=xj[2], bonded=int(rb > 0), radius=rb,
                          kn_per_area=kn, kt_per_area=kt))
     return rows, nb
@@ -312,7 +322,11 @@ def main(argv):
         obl = dict([c for c in CASES if c["name"] == "oblique"][0], name="oblique_restart", steps=600)
         for (step, fi, ti, fj, tj, fn, st) in run_restart(obl, workdir, 300):
             w.writerow([obl["name"], step] + [fmt(v) for v in fi + ti + fj + tj] + [fmt(fn), int(st)])
-    rows, nbonds = run_creation(workdir)
+    rows, nbonds = [], 0
+    for run, extra in CREATION_RUNS:
+        r, n = run_creation(workdir, run, extra)
+        rows += r
+        nbonds += n
     with open(create_path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
         w.writeheader()
@@ -327,9 +341,10 @@ def main(argv):
                         0.0, 0.0, params, "The two-sphere cases run in LAMMPS (spheres, bond, prescribed velocities and angular velocities, strengths, dt).", quick=False)
         manifest.record(hist_path, SCRIPT_REL, "lammps", COMMAND, QUICK_COMMAND, ["case", "step"],
                         1e-12, 1e-18, params, "Force and torque on both spheres of a bonded pair in LAMMPS 22 Jul 2025 with bond_style hygrobond (the plugin in lammps/), every step, prescribed motion (fix move linear, constant omega): pull, shear, bend, twist, oblique, spin about the bond axis.", quick=False)
-        cparams = dict(MOISTURE, lammps_version=lv, pairs=len(CREATION))
-        manifest.record(create_path, SCRIPT_REL, "lammps", COMMAND, QUICK_COMMAND, ["pair"],
-                        0.0, 0.0, cparams, "Bonds created by fix hygrobond/create (the plugin, through libhygrobond_c) from each pair's gap: R_B, k_N, k_T.", quick=False)
+        cparams = dict(MOISTURE, lammps_version=lv, pairs=len(CREATION),
+                       runs=[r for r, _ in CREATION_RUNS])
+        manifest.record(create_path, SCRIPT_REL, "lammps", COMMAND, QUICK_COMMAND, ["run", "pair"],
+                        0.0, 0.0, cparams, "Bonds created by fix hygrobond/create (the plugin, through libhygrobond_c) from each pair's gap: R_B, k_N, k_T; d_ref given (paper's route for equal pairs, two-radius toroid for unequal), the group's Sauter mean, and Laplace-Young.", quick=False)
 
 
 if __name__ == "__main__":

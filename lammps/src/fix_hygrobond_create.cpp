@@ -23,9 +23,13 @@ using namespace FixConst;
 namespace hb = hygrobond;
 
 FixHygrobondCreate::FixHygrobondCreate(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), sizer(nullptr), range_over_dp(0.05), youngs_modulus(-1.0),
-    kn_override(0.0), kt_override(0.0), btype(1), done(false), file(nullptr)
+    Fix(lmp, narg, arg), sizer(nullptr), two(nullptr), range_over_dp(0.05),
+    youngs_modulus(-1.0), kn_override(0.0), kt_override(0.0), d_ref(0.0), btype(1), done(false),
+    file(nullptr)
 {
+  scalar_flag = 1;    // d_ref (m)
+  global_freq = 1;
+  extscalar = 0;
   if (narg == 5 && std::strcmp(arg[3], "file") == 0) {
     file = utils::strdup(arg[4]);
     return;
@@ -37,6 +41,7 @@ FixHygrobondCreate::FixHygrobondCreate(LAMMPS *lmp, int narg, char **arg) :
   in.solubility_source = HB_SOLUBILITY_GIVEN;
   in.method = HB_METHOD_CUBIC;
   in.validity = HB_VALIDITY_STRICT;
+  unsigned geometry = HB_GEOMETRY_TOROID;
   for (int k = 3; k < narg; k += 2) {
     if (k + 1 >= narg) error->all(FLERR, "fix hygrobond/create: keyword {} needs a value", arg[k]);
     const std::string key = arg[k];
@@ -61,6 +66,14 @@ FixHygrobondCreate::FixHygrobondCreate(LAMMPS *lmp, int narg, char **arg) :
       if (std::strcmp(val, "strict") == 0) in.validity = HB_VALIDITY_STRICT;
       else if (std::strcmp(val, "permissive") == 0) in.validity = HB_VALIDITY_PERMISSIVE;
       else error->all(FLERR, "fix hygrobond/create: validity strict or permissive, not {}", val);
+    } else if (key == "geometry") {
+      if (std::strcmp(val, "toroid") == 0) geometry = HB_GEOMETRY_TOROID;
+      else if (std::strcmp(val, "laplace-young") == 0) geometry = HB_GEOMETRY_LAPLACE_YOUNG;
+      else error->all(FLERR, "fix hygrobond/create: geometry toroid or laplace-young, not {}", val);
+    } else if (key == "reference_diameter_m") {
+      d_ref = num();
+      if (!(d_ref > 0.0 && std::isfinite(d_ref)))
+        error->all(FLERR, "fix hygrobond/create: reference_diameter_m {} must be > 0", val);
     } else if (key == "range_over_dp") range_over_dp = num();
     else if (key == "youngs_modulus_pa") youngs_modulus = num();
     else if (key == "kn_per_area") kn_override = num();
@@ -74,13 +87,34 @@ FixHygrobondCreate::FixHygrobondCreate(LAMMPS *lmp, int narg, char **arg) :
                       "and youngs_modulus_pa");
   if (!(range_over_dp >= 0.0)) error->all(FLERR, "fix hygrobond/create: range_over_dp >= 0");
   HbError err;
+  // Under Laplace-Young no pair takes the paper's route; its sizer is the exact toroid
+  // (valid at any contact angle), as BondingPlan::new.
+  if (geometry == HB_GEOMETRY_LAPLACE_YOUNG) in.method = HB_METHOD_EXACT;
   if (hb_bond_sizer_new(&in, &sizer, &err) != 0)
     error->all(FLERR, "fix hygrobond/create: {}", err.message);
+  double solubility = in.solubility;
+  if (in.solubility_source == HB_SOLUBILITY_UREA_AT_TEMPERATURE &&
+      hb_solubility(in.temperature_c, &solubility, &err) != 0)
+    error->all(FLERR, "fix hygrobond/create: {}", err.message);
+  two = new HbTwoSphereInputs;
+  std::memset(two, 0, sizeof(*two));
+  two->saturation = in.saturation;
+  two->porosity = in.porosity;
+  two->contact_angle_deg = in.contact_angle_deg;
+  two->storage_time_h = in.storage_time_h;
+  two->t63_h = in.t63_h;
+  two->solubility = solubility;
+  two->reference_diameter_m = d_ref;    // 0: the group's Sauter mean, set in create()
+  two->geometry = geometry;
+  two->validity = in.validity;
 }
+
+double FixHygrobondCreate::compute_scalar() { return d_ref; }
 
 FixHygrobondCreate::~FixHygrobondCreate()
 {
   hb_bond_sizer_free(sizer);
+  delete two;
   delete[] file;
 }
 
@@ -172,6 +206,26 @@ void FixHygrobondCreate::create()
     if (mask[i] & groupbit) rmax = std::fmax(rmax, radius[i]);
   double rmax_all;
   MPI_Allreduce(&rmax, &rmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  // d_ref: the group's Sauter mean over the owned atoms, as BondingPlan::reference_diameter
+  if (d_ref <= 0.0) {
+    double lo = INFINITY, hi = 0.0, s[2] = {0.0, 0.0}, s_all[2];
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) {
+        const double r = radius[i];
+        lo = std::fmin(lo, r);
+        hi = std::fmax(hi, r);
+        s[0] += r * r * r;
+        s[1] += r * r;
+      }
+    double lo_all, hi_all;
+    MPI_Allreduce(&lo, &lo_all, 1, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(&hi, &hi_all, 1, MPI_DOUBLE, MPI_MAX, world);
+    MPI_Allreduce(s, s_all, 2, MPI_DOUBLE, MPI_SUM, world);
+    if (!(hi_all > 0.0)) error->all(FLERR, "fix hygrobond/create: no atoms of positive radius");
+    d_ref = lo_all == hi_all ? 2.0 * hi_all : 2.0 * s_all[0] / s_all[1];
+  }
+  two->reference_diameter_m = d_ref;
+  const bool toroid = two->geometry == HB_GEOMETRY_TOROID;
   const double reach = (1.0 + range_over_dp) * 2.0 * rmax_all;
   if (reach > comm->get_comm_cutoff())
     error->all(FLERR, "fix hygrobond/create: the bond reach {} exceeds the ghost cutoff {}: "
@@ -216,18 +270,36 @@ void FixHygrobondCreate::create()
             const double ri = radius[i], rj = radius[j];
             const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
             const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - ri - rj;
-            const double sum = ri + rj, diff = ri - rj;
-            const double dp = sum - diff * diff / sum;
-            if (gap > range_over_dp * dp) continue;
-            HbPairBond pb;
-            if (hb_bond_sizer_pair(sizer, gap / dp, &pb, &err) != 0)
-              error->one(FLERR, "fix hygrobond/create: atoms {} {}: {}", tag[i], tag[j], err.message);
-            if (!pb.bridge) continue;
-            const double rb = pb.bond_radius_over_dp * dp;
-            if (rb <= 0.0) continue;    // t_storage = 0: no solid yet
-            double kn = kn_override, kt = kt_override;
-            if (kn <= 0.0 && hb_normal_stiffness_per_area(youngs_modulus, dp, &kn, &err) != 0)
-              error->one(FLERR, "fix hygrobond/create: {}", err.message);
+            double rb, kn = kn_override, kt = kt_override, volume;
+            if (toroid && ri == rj && 2.0 * ri == d_ref) {
+              // the paper's route: the equal-sphere sizer on gap/dp
+              const double sum = ri + rj, diff = ri - rj;
+              const double dp = sum - diff * diff / sum;
+              if (gap > range_over_dp * dp) continue;
+              HbPairBond pb;
+              if (hb_bond_sizer_pair(sizer, gap / dp, &pb, &err) != 0)
+                error->one(FLERR, "fix hygrobond/create: atoms {} {}: {}", tag[i], tag[j],
+                           err.message);
+              if (!pb.bridge) continue;
+              rb = pb.bond_radius_over_dp * dp;
+              if (rb <= 0.0) continue;    // t_storage = 0: no solid yet
+              if (kn <= 0.0 && hb_normal_stiffness_per_area(youngs_modulus, dp, &kn, &err) != 0)
+                error->one(FLERR, "fix hygrobond/create: {}", err.message);
+              volume = pb.liquid_volume_over_dp3 * dp * dp * dp;
+            } else {
+              // the two-sphere route (unequal, or Laplace-Young): range over the larger diameter
+              if (gap > range_over_dp * 2.0 * std::fmax(ri, rj)) continue;
+              HbTwoSphereBond tb;
+              if (hb_two_sphere_bond(two, ri, rj, gap, &tb, &err) != 0)
+                error->one(FLERR, "fix hygrobond/create: atoms {} {}: {}", tag[i], tag[j],
+                           err.message);
+              if (!tb.bridge) continue;
+              rb = tb.bond_radius_m;
+              if (rb <= 0.0) continue;
+              if (kn <= 0.0 && hb_normal_stiffness_per_area(youngs_modulus, ri + rj, &kn, &err) != 0)
+                error->one(FLERR, "fix hygrobond/create: {}", err.message);
+              volume = tb.liquid_volume_m3;
+            }
             if (kt <= 0.0 && hb_shear_stiffness_per_area(youngs_modulus, rb, &kt, &err) != 0)
               error->one(FLERR, "fix hygrobond/create: {}", err.message);
             const int m = num_bond[i];
@@ -243,7 +315,7 @@ void FixHygrobondCreate::create()
             s[hb::KN] = kn;
             s[hb::KS] = kt;
             created++;
-            liquid += pb.liquid_volume_over_dp3 * dp * dp * dp;
+            liquid += volume;
           }
         }
   }
@@ -253,6 +325,6 @@ void FixHygrobondCreate::create()
   MPI_Allreduce(&liquid, &liquid_all, 1, MPI_DOUBLE, MPI_SUM, world);
   atom->nbonds += created_all;
   if (comm->me == 0)
-    utils::logmesg(lmp, "hygrobond/create: {} bonds, liquid volume {:.6e} m^3\n", created_all,
-                   liquid_all);
+    utils::logmesg(lmp, "hygrobond/create: {} bonds, liquid volume {:.6e} m^3, d_ref {} m\n",
+                   created_all, liquid_all, d_ref);
 }

@@ -7,6 +7,14 @@
    (r_i + r_j) - (r_i - r_j)^2 / (r_i + r_j)), R_B = (R_B/dp) dp, k_N = E/dp (18) and
    k_T = E/(2 R_B) (19) unless given. Then the fix does nothing more (unfix it).
 
+   Unequal spheres (issue 14, docs/size-distribution.md), as BondingPlan::bond_for: the
+   bulk pressure is taken at the reference diameter d_ref (keyword reference_diameter_m;
+   default the group's Sauter mean 2 sum r^3 / sum r^2, exactly 2 r if all radii are
+   equal). A pair of equal spheres of diameter d_ref under geometry toroid (the default)
+   takes the paper's route above; every other pair (unequal, or geometry laplace-young) is
+   sized by hb_two_sphere_bond: range over the larger diameter, R_B of the two-sphere
+   bridge, k_N = E/(r_i + r_j), k_T = E/(2 R_B). The fix's scalar is d_ref (m).
+
    fix ID group hygrobond/create file FILE: the bonds are already in the data file (its
    Bonds section) and FILE gives each one's R_B, k_N, k_T, one line "atom1 atom2 R_B k_N
    k_T" per bond (hygrobond export lammps writes it): each goes into the state slot of
@@ -20,6 +28,7 @@
 #include "fix.h"
 
 struct HbBondSizer;
+struct HbTwoSphereInputs;
 
 namespace LAMMPS_NS {
 
@@ -29,10 +38,12 @@ class FixHygrobondCreate : public Fix {
   ~FixHygrobondCreate() override;
   int setmask() override;
   void setup_pre_force(int) override;
+  double compute_scalar() override;
 
  private:
   HbBondSizer *sizer;
-  double range_over_dp, youngs_modulus, kn_override, kt_override;
+  HbTwoSphereInputs *two;    // the two-sphere route's inputs (d_ref set in create())
+  double range_over_dp, youngs_modulus, kn_override, kt_override, d_ref;
   int btype;
   bool done;
   char *file;

@@ -274,31 +274,93 @@ fn a_stiffness_off_by_1e_minus_7_fails_the_comparison() {
 /// the same compiled kernel and the same operations for dp, the gap ratio and (17)-(19),
 /// so bit for bit. The gap is the one both codes measure from the data file's positions
 /// (`|x_j - x_i| - r_i - r_j`, as `BondingPlan::bonds`), not the nominal gap of the row.
+/// Three runs (lammps/scripts/two_sphere.py, CREATION_RUNS): the reference diameter given
+/// as 2 r of the equal pairs (they take the paper's route, the unequal ones the two-radius
+/// toroid), the default reference diameter (the group's Sauter mean, so every pair takes
+/// the two-sphere route), and Laplace-Young.
 #[test]
 fn lammps_bond_creation_sizes_the_pairs_as_our_bonding() {
+    use hygrobond_dem::config::BridgeGeometry;
     let t = read_csv(&reference_path("lammps_bond_creation.csv")).unwrap();
     // the inputs two_sphere.py gives the fix (its MOISTURE): our defaults, porosity 0.42
-    let (m, b) = (MoistureConfig::default(), BondConfig::default());
+    let m = MoistureConfig::default();
     assert_eq!((m.saturation, m.contact_angle_deg), (0.3, 0.0));
-    assert_eq!((b.storage_time_h, b.t63_h, b.solubility), (12.0, 12.0, 1.0));
-    assert_eq!(b.range_over_dp, 0.05);
-    let plan = BondingPlan::new(&m, &b, 0.42, 1.0e8).unwrap();
-    let mut bonded = 0;
+    let mut seen = std::collections::BTreeMap::<String, (usize, usize, usize)>::new();
     for row in &t.rows {
+        let run = t.text(row, "run").unwrap().to_string();
+        let geometry = match run.as_str() {
+            "given" | "sauter" => BridgeGeometry::Toroid,
+            "laplace_young" => BridgeGeometry::LaplaceYoung,
+            other => panic!("unknown run {other}"),
+        };
+        let b = BondConfig {
+            bridge_geometry: geometry,
+            ..BondConfig::default()
+        };
+        assert_eq!((b.storage_time_h, b.t63_h, b.solubility), (12.0, 12.0, 1.0));
+        assert_eq!(b.range_over_dp, 0.05);
+        let d_ref = t.num(row, "reference_diameter_m").unwrap();
+        if run == "sauter" {
+            // the fix's default is the Sauter mean of the group, as BondingPlan::bonds;
+            // summed in the same (tag) order on one rank, so exactly
+            let radii: Vec<f64> = t
+                .rows
+                .iter()
+                .filter(|r| t.text(r, "run").unwrap() == "sauter")
+                .flat_map(|r| [t.num(r, "r_i").unwrap(), t.num(r, "r_j").unwrap()])
+                .collect();
+            assert_eq!(d_ref, BondingPlan::reference_diameter(&radii), "d32");
+        } else {
+            assert_eq!(d_ref, 0.006, "the given reference diameter");
+        }
+        let plan = BondingPlan::new(&m, &b, 0.42, 1.0e8)
+            .unwrap()
+            .with_reference_diameter(d_ref)
+            .unwrap();
         let (ri, rj) = (t.num(row, "r_i").unwrap(), t.num(row, "r_j").unwrap());
         let gap = (vec3(&t, row, "x_j") - vec3(&t, row, "x_i")).norm() - ri - rj;
         let ours = plan.bond_for(0, 1, ri, rj, gap).unwrap();
         let lmp_bonded = t.num(row, "bonded").unwrap() == 1.0;
-        assert_eq!(lmp_bonded, ours.is_some(), "pair r {ri} {rj} gap {gap}");
+        assert_eq!(
+            lmp_bonded,
+            ours.is_some(),
+            "{run}: pair r {ri} {rj} gap {gap}"
+        );
+        let counts = seen.entry(run.clone()).or_default();
         if let Some(o) = ours {
-            bonded += 1;
-            assert_eq!(t.num(row, "radius").unwrap(), o.radius, "R_B, gap {gap}");
-            assert_eq!(t.num(row, "kn_per_area").unwrap(), o.kn_per_area, "k_N");
-            assert_eq!(t.num(row, "kt_per_area").unwrap(), o.ks_per_area, "k_T");
+            counts.0 += 1;
+            if plan.papers_route(ri, rj) {
+                counts.1 += 1;
+            } else {
+                counts.2 += 1;
+            }
+            assert_eq!(
+                t.num(row, "radius").unwrap(),
+                o.radius,
+                "{run}: R_B, gap {gap}"
+            );
+            assert_eq!(
+                t.num(row, "kn_per_area").unwrap(),
+                o.kn_per_area,
+                "{run}: k_N"
+            );
+            assert_eq!(
+                t.num(row, "kt_per_area").unwrap(),
+                o.ks_per_area,
+                "{run}: k_T"
+            );
         }
     }
-    assert!(
-        bonded >= 5 && bonded < t.rows.len(),
-        "bonded and unbonded pairs"
-    );
+    // every run bonds some pairs and leaves some; the paper's route is taken by the equal
+    // pairs of the "given" run only, the two-sphere route by unequal pairs in every run
+    assert_eq!(seen.len(), 3, "{seen:?}");
+    let n = t.rows.len() / 3;
+    for (run, &(bonded, papers, two)) in &seen {
+        assert!(
+            bonded >= 5 && bonded < n,
+            "{run}: bonded and unbonded pairs {bonded}/{n}"
+        );
+        assert!(two >= 3, "{run}: two-sphere bonds {two}");
+        assert_eq!(papers > 0, run == "given", "{run}: paper's route {papers}");
+    }
 }
