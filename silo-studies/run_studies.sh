@@ -73,9 +73,9 @@ sweep() { # NAME KIND VALUES SEEDS ARGS...
 
 for study in $ONLY; do
     case "$study" in
-        beverloo) sweep beverloo outlet-diameter "$BEVERLOO_OUTLETS" "$SEEDS" --set bond.enabled=false ;;
+        beverloo) sweep beverloo outlet-diameter "$BEVERLOO_OUTLETS" "$SEEDS" --set bond.enabled=false "${BEVERLOO_SETTINGS[@]}" ;;
         height)
-            sweep height fill-height "$HEIGHTS" "$HEIGHT_SEEDS" --set bond.enabled=false
+            sweep height fill-height "$HEIGHTS" "$HEIGHT_SEEDS" --set bond.enabled=false "${HEIGHT_SETTINGS[@]}"
             # The profiles at the end of filling, one file for all runs, keyed by target height and seed.
             "$PY" - "$WORK/height" "$OUT/silo_janssen_profiles.csv" <<'PYEOF'
 import csv, glob, os, re, sys
@@ -106,11 +106,12 @@ echo "work files in $WORK" >&2
 
 if [ "$COMMITTED" = 1 ]; then
     VERSION="$("$HYGROBOND" --version)"
-    "$PY" - "$ONLY" "$VERSION" "${STUDY[*]}" <<'PYEOF'
+    "$PY" - "$ONLY" "$VERSION" "${STUDY[*]}" "${BEVERLOO_SETTINGS[*]}" "${HEIGHT_SETTINGS[*]}" <<'PYEOF'
 import sys, os
 sys.path.insert(0, "yade-scripts")
 import manifest
 only, version, study = sys.argv[1].split(), sys.argv[2], sys.argv[3]
+extra = {"beverloo": sys.argv[4], "height": sys.argv[5]}
 script = "silo-studies/run_studies.sh"
 what = {
     "beverloo": "outlet diameter without bonds (dry): Beverloo fit",
@@ -119,17 +120,19 @@ what = {
     "saturation": "saturation with bonds at the default outlet",
     "outlet": "outlet diameter with bonds: critical outlet diameter",
 }
-common = dict(producer=version, study_settings=study, volatile_columns=["wall_time_s"])
+def common(s):
+    settings = (study + " " + extra.get(s, "")).strip()
+    return dict(producer=version, study_settings=settings, volatile_columns=["wall_time_s"])
 note = ("Ours: hygrobond silo runs (docs/silo-validation.md), one row per (value, seed): the sweep's columns "
         "from `hygrobond silo --json`. Deterministic; wall_time_s is volatile. ")
 for s in only:
     cmd = "bash %s --only %s" % (script, s)
     manifest.record(os.path.join(manifest.REFERENCE_DIR, "silo", "silo_%s.csv" % s), script, "bash", cmd, cmd,
-                    ["key", "value", "seed"], 1e-9, 1e-12, common, note + "Sweep: " + what[s] + ".",
+                    ["key", "value", "seed"], 1e-9, 1e-12, common(s), note + "Sweep: " + what[s] + ".",
                     quick=False)
     if s == "height":
         manifest.record(os.path.join(manifest.REFERENCE_DIR, "silo", "silo_janssen_profiles.csv"), script,
-                        "bash", cmd, cmd, ["value", "seed", "z_m"], 1e-9, 1e-12, common,
+                        "bash", cmd, cmd, ["value", "seed", "z_m"], 1e-9, 1e-12, common(s),
                         "Ours: the wall-stress profiles at the end of filling of the height study's runs "
                         "(wall_stress_filled.csv of each run), keyed by the target fill height (value) and seed.",
                         quick=False)

@@ -10,18 +10,28 @@ STUDY=(--set silo.diameter_m=0.072 --set silo.fill_height_m=0.072 --set silo.out
        --set silo.discharge_time_s=1.0 --set silo.flow_stop_time_s=0.3
        --set numerics.threads=1 --set output.vtk=false)
 SEEDS="1,2"
-# Beverloo, no bonds: outlets 5.5, 6.5, 7.5 d (4.5 d left out: the sweep was sized to about an hour of
-# one core on the loaded machine, and 4.5 d is where a dry monodisperse bed may clog).
-BEVERLOO_OUTLETS="0.033,0.039,0.045"
+# Beverloo, no bonds: outlets 5.5, 6.5, 7.5, 8.5 d in a wider and deeper silo than the rest (20 d wide,
+# filled to 25 d, about 9000 spheres: the outlet at most 0.43 D, the head above 0.6 D while the rate is
+# measured), because in the 12 d silo filled to 1 D the largest outlets emptied most of the bed within
+# the second and spanned 0.6 D (docs/silo-validation.md, 2026-12-22 before); 4.5 d is left out (a dry
+# monodisperse bed may clog there).
+BEVERLOO_OUTLETS="0.033,0.039,0.045,0.051"
+BEVERLOO_SETTINGS=(--set silo.diameter_m=0.12 --set silo.fill_height_m=0.15)
 # Height independence, no bonds, one seed: 1, 2 and 2.5 silo diameters (the first below the 2 D threshold).
+# Its profiles at the end of filling are the Janssen check, so the fill ends with the wall's friction
+# mobilised (the cylinder slides up by 0.1 d after the bed has settled, silo.wall_mobilisation_over_d):
+# Janssen's state, which the rain fill alone does not reach.
 HEIGHT_SEEDS="1"
 HEIGHTS="0.072,0.144,0.18"
+HEIGHT_SETTINGS=(--set silo.wall_mobilisation_over_d=0.1)
 # Caking at the study's outlet (0.042 m, 7 d): storage times (h; t63 = 12 h) and saturations (at 12 h).
-STORAGE_TIMES_H="0.02,0.2,2,12"
+STORAGE_TIMES_H="0.02,0.2,0.3,0.4,0.5,2,12"
 SATURATIONS="0.05,0.3"
+SATURATION_STORAGE_H="12"
 # Caking: outlets 4, 5.5, 7 d (S = 0.3) at a storage time of 0.2 h, the longest swept one at which the
 # 7 d outlet still flows. Measured before (docs/silo-validation.md): at 12 h and at 2 h outlets of 7, 9
 # and 11 d (of the 12 d silo) all arched for both seeds, and at 0.6 h 7 d and 11 d arched (seed 1):
 # no bracket is possible in this silo above 0.6 h, so the outlet study was moved to 0.2 h.
 CAKED_OUTLETS="0.024,0.033,0.042"
 CAKED_OUTLETS_STORAGE_H="0.2"
+OUTLET_SETTINGS=()

@@ -200,3 +200,62 @@ fn a_damaged_checkpoint_names_its_field() {
         .to_string();
     assert!(e.contains("walls.slide"), "{e}");
 }
+
+/// The wall's share of the weight, two ways, on a small fill at rest: the
+/// profile's wall shear over its slices' wall area sums to the cylinder's
+/// upward force as the step accumulated it (the profile evaluates every
+/// wall contact at the current positions, the step did one step earlier:
+/// at rest, mean speed below 5 mm/s, they differ by one step's motion,
+/// 6e-5 relative measured, 1e-3 allowed; a wrong area or component is of
+/// order 1), and the floor and the cylinder carry
+/// the bed's weight (at rest: the residual accelerations, 2 %). Without the
+/// wall's slide the cylinder carries little of it; after a slide of 0.1 d
+/// the mobilised friction is near the coefficient and the wall carries a
+/// clear share (Janssen's state).
+#[test]
+fn the_walls_carry_the_weight_and_the_slide_mobilises_their_friction() {
+    let share = |extra: &[&str]| {
+        let c = small(&[&["bond.enabled=false"], extra].concat());
+        let cp = fill::run(&c, &mut Quiet).unwrap();
+        let (w, g, walls) = (&cp.world, &cp.geometry, &cp.walls);
+        let slice = c.silo.profile_slice_m;
+        let rows = silo::measure::profile(w, g, walls, slice, g.top);
+        let from_profile: f64 = rows
+            .iter()
+            .map(|r| {
+                let z1 = r.z_m - 0.5 * slice;
+                r.wall_shear_stress_pa * silo::measure::side_wall_area(g, z1, z1 + slice)
+            })
+            .sum();
+        let up_on_bed = -w.walls[walls.cylinder].force.z;
+        assert!(
+            (from_profile - up_on_bed).abs() <= 1e-3 * up_on_bed.abs().max(1e-6),
+            "profile {from_profile} N against the step's {up_on_bed} N"
+        );
+        let weight: f64 = w.particles.mass.iter().sum::<f64>() * STANDARD_GRAVITY.norm();
+        let floor = -(w.walls[walls.hopper].force.z + w.walls[walls.slide].force.z);
+        assert!(
+            ((floor + up_on_bed) / weight - 1.0).abs() < 0.02,
+            "floor {floor} N + wall {up_on_bed} N against the weight {weight} N"
+        );
+        let h = silo::measure::fill_height(w, g);
+        let mu = silo::measure::mobilised_wall_friction(&rows, g, h);
+        (up_on_bed / weight, mu)
+    };
+    let (rain, _) = share(&[]);
+    let (slid, mu) = share(&["silo.wall_mobilisation_over_d=0.1"]);
+    let mu = mu.expect("a wall normal stress");
+    println!("wall share rain-filled {rain:.4}, after the slide {slid:.4}, mobilised friction {mu:.4}");
+    assert!(
+        rain.abs() < 0.1,
+        "rain-filled: the wall carries {rain} of the weight"
+    );
+    assert!(
+        slid > 0.2,
+        "after the slide: the wall carries {slid} of the weight"
+    );
+    assert!(
+        mu > 0.2 && mu <= 0.27 + 1e-9,
+        "mobilised friction {mu} (coefficient 0.27)"
+    );
+}

@@ -49,6 +49,14 @@ fn bad_silo_input_is_refused_naming_the_key() {
         ("silo.fill_height_m=-1", "silo.fill_height_m"),
         ("silo.diameter_m=nan", "silo.diameter_m"),
         ("silo.flow_stop_time_s=0", "silo.flow_stop_time_s"),
+        (
+            "silo.wall_mobilisation_over_d=-0.1",
+            "silo.wall_mobilisation_over_d",
+        ),
+        (
+            "silo.wall_mobilisation_speed_m_s=0",
+            "silo.wall_mobilisation_speed_m_s",
+        ),
         ("silo.unknown=1", "silo.unknown"),
         ("bond.enabled=yes", "bond.enabled"),
         ("test.seed=2", "test.seed"),

@@ -3,8 +3,9 @@
 //! * Beverloo: the uncaked, dry discharge through several outlets fits
 //!   `W = C rho_b sqrt(g) (D0 - k d)^(5/2)` with `C` and `k` in the literature's range, and a
 //!   free-exponent fit gives 5/2 within `EXPONENT_TOLERANCE`;
-//! * Janssen: the wall normal stress at the end of filling follows Janssen's solution with the
-//!   run's wall friction and its measured lateral ratio within `JANSSEN_TOLERANCE`;
+//! * Janssen: the wall normal stress at the end of filling (the wall friction mobilised, at least
+//!   `MOBILISED_FRACTION` of the coefficient) follows Janssen's solution with the run's wall
+//!   friction and its measured lateral ratio within `JANSSEN_TOLERANCE`;
 //! * the rate does not depend on the fill height beyond two silo diameters
 //!   (`HEIGHT_TOLERANCE`).
 //!
@@ -17,8 +18,8 @@ use hygrobond::verify::silo::beverloo::{C_RANGE, K_RANGE};
 use hygrobond::verify::silo::janssen::ProfilePoint;
 use hygrobond::verify::silo::load;
 use hygrobond::verify::silo::studies::{
-    beverloo_fits, height_check, janssen_check, janssen_fitted, janssen_of, EXPONENT_TOLERANCE,
-    HEIGHT_MIN_RATIO, HEIGHT_TOLERANCE, JANSSEN_TOLERANCE,
+    beverloo_fits, height_check, janssen_check, janssen_fitted, janssen_measured_of, janssen_of,
+    EXPONENT_TOLERANCE, HEIGHT_MIN_RATIO, HEIGHT_TOLERANCE, JANSSEN_TOLERANCE, MOBILISED_FRACTION,
 };
 use hygrobond_tests::reference_path;
 
@@ -56,43 +57,61 @@ fn beverloo_c_and_k_in_the_literature_range_and_the_five_halves_power() {
     );
 }
 
-#[test]
-#[ignore = "fails on the measured profiles (2026-12-22): relative RMS 0.49-0.59 above 0.2, the \
-            wall stress 1.4-1.6 times Janssen's with mu_w = 0.27 (best-fitting mu_w 0.005-0.07: the \
-            wall friction is not mobilised after the rain fill); docs/silo-validation.md. \
-            Tolerance not widened."]
-fn wall_stress_at_the_end_of_filling_follows_janssen() {
+/// The profiles at the end of filling of the height study's runs, by run.
+fn janssen_profiles() -> Vec<(SweepRow, Vec<ProfilePoint>)> {
     let rows = sweep("silo/silo_height.csv");
     let t = read_csv(&reference_path("silo/silo_janssen_profiles.csv")).unwrap();
+    rows.into_iter()
+        .map(|row| {
+            let profile: Vec<ProfilePoint> = t
+                .rows
+                .iter()
+                .filter(|r| {
+                    t.num(r, "value").unwrap() == row.value
+                        && t.num(r, "seed").unwrap() as u64 == row.seed
+                })
+                .map(|r| ProfilePoint {
+                    z_m: t.num(r, "z_m").unwrap(),
+                    wall_normal_stress_pa: t.num(r, "wall_normal_stress_pa").unwrap(),
+                })
+                .collect();
+            assert!(
+                !profile.is_empty(),
+                "no profile for {} seed {}",
+                row.value,
+                row.seed
+            );
+            (row, profile)
+        })
+        .collect()
+}
+
+/// Janssen's solution assumes the wall friction fully mobilised; the height study's fills end
+/// with the cylinder slid up by 0.1 d (`silo.wall_mobilisation_over_d`), which mobilises it.
+/// Checked here on the measured wall shear (the state the comparison below assumes), then the
+/// wall normal stress against Janssen with the wall's friction coefficient and the lateral
+/// ratio measured in the same run.
+#[test]
+fn wall_stress_at_the_end_of_filling_follows_janssen() {
     let mut checked = 0;
-    for row in &rows {
-        let profile: Vec<ProfilePoint> = t
-            .rows
-            .iter()
-            .filter(|r| {
-                t.num(r, "value").unwrap() == row.value
-                    && t.num(r, "seed").unwrap() as u64 == row.seed
-            })
-            .map(|r| ProfilePoint {
-                z_m: t.num(r, "z_m").unwrap(),
-                wall_normal_stress_pa: t.num(r, "wall_normal_stress_pa").unwrap(),
-            })
-            .collect();
-        assert!(
-            !profile.is_empty(),
-            "no profile for {} seed {}",
-            row.value,
-            row.seed
-        );
+    for (row, profile) in janssen_profiles() {
         let rho = row
             .bulk_density_filled_kg_m3
             .unwrap_or(row.bulk_density_kg_m3);
-        let j = janssen_of(row, rho).expect("a measured lateral ratio");
+        let j = janssen_of(&row, rho).expect("a measured lateral ratio");
+        let mobilised = row
+            .wall_friction_mobilised
+            .expect("the mobilised wall friction");
         let c = janssen_check(&profile, j, row.particle_diameter_m).expect("bands in the window");
         let (mu_fit, k_fit) = janssen_fitted(&profile, j, row.particle_diameter_m).unwrap();
+        // the same with the mobilised friction in place of the coefficient (a diagnostic)
+        let measured = janssen_measured_of(&row, rho)
+            .and_then(|m| janssen_check(&profile, m, row.particle_diameter_m))
+            .map_or(f64::NAN, |c| c.relative_rms_error);
         println!(
-            "H = {} m seed {}: mu_w = {}, K = {:.3}, {} bands, rel. RMS {:.3}, level {:.3}; \
-             best-fitting mu_w {mu_fit:.3}, K {k_fit:.3}",
+            "H = {} m seed {}: mu_w = {}, mobilised {mobilised:.3}, K = {:.3}, {} bands, \
+             rel. RMS {:.3}, level {:.3}; best-fitting mu_w {mu_fit:.3}, K {k_fit:.3}; \
+             rel. RMS with the mobilised friction {measured:.3}",
             row.fill_height_m,
             row.seed,
             j.wall_friction,
@@ -100,6 +119,12 @@ fn wall_stress_at_the_end_of_filling_follows_janssen() {
             c.compared,
             c.relative_rms_error,
             c.level_ratio
+        );
+        assert!(
+            mobilised >= MOBILISED_FRACTION * row.wall_friction,
+            "H = {}: the wall friction is not mobilised ({mobilised} of {})",
+            row.fill_height_m,
+            row.wall_friction
         );
         assert!(
             c.relative_rms_error <= JANSSEN_TOLERANCE,

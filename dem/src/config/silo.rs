@@ -56,6 +56,15 @@ pub struct SiloSection {
     pub rest_speed_m_s: f64,
     /// Limit of the fill (rain and settling) in simulated time (s). Default 4.
     pub fill_time_limit_s: f64,
+    /// After the fill has settled, the cylinder slides up by this many
+    /// particle diameters and the bed settles again: the bed then rests on
+    /// the wall with its friction mobilised upwards, Janssen's state (the
+    /// way silo experiments mobilise it, by lowering the bottom or raising
+    /// the tube a little). Default 0 (off: the rain-filled state, whose wall
+    /// friction is barely mobilised, docs/silo-validation.md).
+    pub wall_mobilisation_over_d: f64,
+    /// Speed of that slide (m/s). Default 0.01.
+    pub wall_mobilisation_speed_m_s: f64,
     /// Storage: simulated time stepped with the bonds in place, so that
     /// the bonded bed carries its own weight (s). Default 0.05.
     pub storage_settle_s: f64,
@@ -92,6 +101,8 @@ impl Default for SiloSection {
             local_damping_settle: 0.3,
             rest_speed_m_s: 0.005,
             fill_time_limit_s: 4.0,
+            wall_mobilisation_over_d: 0.0,
+            wall_mobilisation_speed_m_s: 0.01,
             storage_settle_s: 0.05,
             discharge_time_s: 3.0,
             flow_stop_time_s: 0.3,
@@ -391,6 +402,16 @@ pub fn rows(c: &SiloConfig) -> Vec<Row> {
             "silo.fill_time_limit_s",
             s.fill_time_limit_s,
             open(0.0, 1e4),
+        ),
+        row(
+            "silo.wall_mobilisation_over_d",
+            s.wall_mobilisation_over_d,
+            closed(0.0, 10.0),
+        ),
+        row(
+            "silo.wall_mobilisation_speed_m_s",
+            s.wall_mobilisation_speed_m_s,
+            open(0.0, 10.0),
         ),
         row(
             "silo.storage_settle_s",

@@ -111,6 +111,11 @@ pub struct SweepRow {
     pub mean_flow_rate_kg_s: f64,
     pub wall_friction: f64,
     pub lateral_pressure_ratio: Option<f64>,
+    /// The wall friction mobilised at the end of filling (wall shear over
+    /// wall normal stress, middle of the fill); empty in sweeps of before
+    /// 2026-12-22.
+    #[serde(default)]
+    pub wall_friction_mobilised: Option<f64>,
     pub wall_time_s: f64,
     /// The run's directory, relative to the sweep's output directory.
     pub run_dir: String,
@@ -182,6 +187,7 @@ pub fn row_from_json(
         mean_flow_rate_kg_s: opt_num(v, "mean_flow_rate_kg_s")?.unwrap_or(0.0),
         wall_friction: num(v, "wall_friction")?,
         lateral_pressure_ratio: opt_num(v, "lateral_pressure_ratio")?,
+        wall_friction_mobilised: opt_num(v, "wall_friction_mobilised")?,
         wall_time_s: num(v, "wall_time_s")?,
         run_dir: run_dir.to_string(),
     })

@@ -77,6 +77,10 @@ pub struct SiloResult {
     /// Mean `sigma_rr / sigma_zz` over the middle of the fill at the end of filling.
     pub lateral_pressure_ratio: Option<f64>,
     pub lateral_pressure_ratio_stored: Option<f64>,
+    /// The wall friction mobilised over the middle of the fill at the end of
+    /// filling: upward wall shear over wall normal stress.
+    pub wall_friction_mobilised: Option<f64>,
+    pub wall_friction_mobilised_stored: Option<f64>,
     pub bonds_enabled: bool,
     pub bonds_created: u64,
     pub mean_bond_radius_over_dp: f64,
@@ -293,6 +297,16 @@ pub fn run(
             cp.fill.fill_height_m,
         ),
         lateral_pressure_ratio_stored: super::measure::mean_lateral_ratio(
+            &storage.profile,
+            &g,
+            storage.fill_height_m,
+        ),
+        wall_friction_mobilised: super::measure::mobilised_wall_friction(
+            &cp.fill.profile,
+            &g,
+            cp.fill.fill_height_m,
+        ),
+        wall_friction_mobilised_stored: super::measure::mobilised_wall_friction(
             &storage.profile,
             &g,
             storage.fill_height_m,

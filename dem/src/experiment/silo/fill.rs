@@ -165,6 +165,48 @@ pub fn preflight(c: &SiloConfig, g: &Geometry) -> Result<usize, DemError> {
     Ok(count)
 }
 
+/// Mobilise the wall friction: the cylinder slides up by
+/// `silo.wall_mobilisation_over_d` diameters at
+/// `silo.wall_mobilisation_speed_m_s` (its shape is unchanged: a cylinder
+/// moving along its axis; only the contacts' slip sees the motion), then
+/// the bed settles again under `silo.local_damping_settle` until it is at
+/// rest or the fill's time limit. Returns whether it came to rest.
+fn mobilise_wall_friction(
+    c: &SiloConfig,
+    world: &mut World,
+    walls: &geometry::SiloWalls,
+    p: &mut StepParams,
+    ws: &mut StepWorkspace,
+    obs: &mut dyn SiloObserver,
+) -> Result<bool, DemError> {
+    let s = &c.silo;
+    let d = c.base.packing.particles.diameter_m;
+    let u = s.wall_mobilisation_speed_m_s;
+    let slide = (s.wall_mobilisation_over_d * d / u / p.dt).ceil() as u64;
+    p.local_damping = s.local_damping_settle;
+    world.walls[walls.cylinder].velocity = Vec3::new(0.0, 0.0, u);
+    for _ in 0..slide {
+        if obs.stop() || world.fault().is_some() {
+            break;
+        }
+        step(world, p, ws);
+    }
+    world.walls[walls.cylinder].velocity = Vec3::zeros();
+    blown_up(world, "the wall's slide", p.dt)?;
+    let budget = (s.fill_time_limit_s / p.dt).ceil() as u64;
+    for k in 0..budget {
+        if obs.stop() || world.fault().is_some() {
+            break;
+        }
+        step(world, p, ws);
+        if k > 0 && k % 200 == 0 && mean_speed(world) < s.rest_speed_m_s {
+            return Ok(true);
+        }
+    }
+    blown_up(world, "the settling after the wall's slide", p.dt)?;
+    Ok(false)
+}
+
 /// Fill: the rain, then settling. The checkpoint `filled`.
 pub fn run(c: &SiloConfig, obs: &mut dyn SiloObserver) -> Result<SiloCheckpoint, DemError> {
     let t0 = Instant::now();
@@ -238,6 +280,9 @@ pub fn run(c: &SiloConfig, obs: &mut dyn SiloObserver) -> Result<SiloCheckpoint,
         }
     }
     blown_up(&world, "the fill", dt)?;
+    if s.wall_mobilisation_over_d > 0.0 {
+        settled = mobilise_wall_friction(c, &mut world, &walls, &mut p, &mut ws, obs)?;
+    }
     let h = measure::fill_height(&world, &g);
     let profile = measure::profile(&world, &g, &walls, s.profile_slice_m, h);
     let fill = FillSummary {

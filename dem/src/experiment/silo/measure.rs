@@ -24,6 +24,10 @@ pub struct ProfileRow {
     /// The side walls' (cylinder, hopper face) normal contact forces on the
     /// particles whose centre lies in the slice, over the slice's wall area (Pa).
     pub wall_normal_stress_pa: f64,
+    /// The side walls' tangential contact forces on those particles along the
+    /// wall's upward meridian (the cylinder's +z), over the same area (Pa):
+    /// the wall shear that carries the bed's weight, positive upwards.
+    pub wall_shear_stress_pa: f64,
     /// Slice average of the particle stress `sigma_zz` (Pa, compression > 0).
     pub vertical_stress_pa: f64,
     /// Slice average of `sigma_rr` (each particle's own radial direction) (Pa).
@@ -84,12 +88,13 @@ pub fn bulk_density(world: &World, g: &Geometry, h: f64) -> f64 {
 
 /// Per particle: the sums of its contacts' `b (x) f` (branch from its centre
 /// to the contact point, force on it) for zz and rr, and its side-wall
-/// normal force.
+/// normal and upward shear forces.
 #[derive(Debug, Clone, Copy, Default)]
 struct Sums {
     zz: f64,
     rr: f64,
     wall_normal: f64,
+    wall_shear: f64,
 }
 
 fn add(s: &mut Sums, x: &Vec3, b: Vec3, f: Vec3) {
@@ -182,6 +187,15 @@ pub fn profile(
                 // The normal force the wall takes: the part of the wall's
                 // force on the particle against the normal towards the wall.
                 sums[i].wall_normal += -out.force.dot(&nrm);
+                // The shear: the tangential part along the wall's upward
+                // meridian (e_z without its normal part).
+                let up = Vec3::new(0.0, 0.0, 1.0);
+                let meridian = up - nrm * up.dot(&nrm);
+                let len = meridian.norm();
+                if len > 0.0 {
+                    let ft = out.force - nrm * out.force.dot(&nrm);
+                    sums[i].wall_shear += ft.dot(&(meridian / len));
+                }
             }
         }
     }
@@ -196,6 +210,7 @@ pub fn profile(
         acc[k].0.zz += sums[i].zz;
         acc[k].0.rr += sums[i].rr;
         acc[k].0.wall_normal += sums[i].wall_normal;
+        acc[k].0.wall_shear += sums[i].wall_shear;
         acc[k].1 += 1;
     }
     for (k, (s, count)) in acc.into_iter().enumerate() {
@@ -208,6 +223,11 @@ pub fn profile(
             z_m: 0.5 * (z1 + z2),
             wall_normal_stress_pa: if wall_area > 0.0 {
                 s.wall_normal / wall_area
+            } else {
+                0.0
+            },
+            wall_shear_stress_pa: if wall_area > 0.0 {
+                s.wall_shear / wall_area
             } else {
                 0.0
             },
@@ -246,4 +266,22 @@ pub fn mean_lateral_ratio(rows: &[ProfileRow], g: &Geometry, h: f64) -> Option<f
         .filter_map(|r| r.lateral_ratio)
         .collect();
     (!k.is_empty()).then(|| k.iter().sum::<f64>() / k.len() as f64)
+}
+
+/// The wall friction mobilised over the middle of the fill (the slices of
+/// [`mean_lateral_ratio`]): the side walls' upward shear over their normal
+/// force, summed over those slices (`sum tau_w / sum sigma_w`, each slice
+/// weighted by its wall area, equal for the cylinder); `None` without a
+/// normal force there. Janssen's solution assumes it equals the wall's
+/// friction coefficient (full mobilisation).
+pub fn mobilised_wall_friction(rows: &[ProfileRow], g: &Geometry, h: f64) -> Option<f64> {
+    let (mut tau, mut sigma) = (0.0, 0.0);
+    for r in rows
+        .iter()
+        .filter(|r| r.z_m >= 0.25 * h && r.z_m <= 0.75 * h && r.z_m >= g.hopper_height)
+    {
+        tau += r.wall_shear_stress_pa;
+        sigma += r.wall_normal_stress_pa;
+    }
+    (sigma > 0.0).then(|| tau / sigma)
 }

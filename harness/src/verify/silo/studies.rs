@@ -23,6 +23,14 @@ pub const EXPONENT_TOLERANCE: f64 = 0.25;
 /// (force chains carry most of the load in a few contacts); 0.2.
 pub const JANSSEN_TOLERANCE: f64 = 0.2;
 
+/// Smallest accepted mobilised wall friction, as a fraction of the wall's
+/// coefficient, for Janssen's fully mobilised state: when the bed slides
+/// down the wall every wall contact sits at the Coulomb limit except the
+/// few that roll or were just made, and the wall-area average of
+/// `tau_w / sigma_w` then lies within some per cent of `mu_w`; 0.8 leaves
+/// room for those, while a rain-filled bed (about 0, measured) fails it.
+pub const MOBILISED_FRACTION: f64 = 0.8;
+
 /// Largest accepted relative spread `(max - min) / mean` of the steady rate
 /// over the fill heights of at least [`HEIGHT_MIN_RATIO`] silo diameters.
 /// The seed-to-seed scatter of one rate is a few per cent; twice 5 %: 0.1.
@@ -51,9 +59,23 @@ pub fn janssen_window(particle_diameter_m: f64) -> Window {
     }
 }
 
-/// Janssen's solution for the run of `row` (its wall friction, lateral ratio
-/// at the end of filling, bulk density, silo diameter and fill height);
-/// `None` without a measured lateral ratio.
+/// Janssen's solution for the run of `row` with the wall friction and the
+/// lateral ratio both measured in the same run at the end of filling (the
+/// mobilised friction `sum tau_w / sum sigma_w` and the mean `sigma_rr /
+/// sigma_zz` over the middle of the fill), its bulk density, silo diameter
+/// and fill height; `None` without both measurements.
+pub fn janssen_measured_of(row: &SweepRow, bulk_density_kg_m3: f64) -> Option<Janssen> {
+    let mu = row.wall_friction_mobilised.filter(|m| *m > 0.0)?;
+    Some(Janssen {
+        wall_friction: mu,
+        ..janssen_of(row, bulk_density_kg_m3)?
+    })
+}
+
+/// Janssen's solution for the run of `row` with the wall's friction
+/// coefficient fully mobilised (its `wall_friction`), the lateral ratio at
+/// the end of filling, bulk density, silo diameter and fill height; `None`
+/// without a measured lateral ratio.
 pub fn janssen_of(row: &SweepRow, bulk_density_kg_m3: f64) -> Option<Janssen> {
     Some(Janssen {
         bulk_density_kg_m3,
