@@ -97,8 +97,8 @@ print("wrote", out, len(rows), "rows", file=sys.stderr)
 PYEOF
             ;;
         storage_time) sweep storage_time storage-time "$STORAGE_TIMES_H" "$SEEDS" ;;
-        saturation) sweep saturation saturation "$SATURATIONS" "$SEEDS" ;;
-        outlet) sweep outlet outlet-diameter "$CAKED_OUTLETS" "$SEEDS" --set bond.storage_time_h="$CAKED_OUTLETS_STORAGE_H" ;;
+        saturation) sweep saturation saturation "$SATURATIONS" "$SEEDS" --set bond.storage_time_h="$SATURATION_STORAGE_H" ;;
+        outlet) sweep outlet outlet-diameter "$CAKED_OUTLETS" "$SEEDS" --set bond.storage_time_h="$CAKED_OUTLETS_STORAGE_H" "${OUTLET_SETTINGS[@]}" ;;
         *) echo "run_studies.sh: unknown study $study" >&2; exit 2 ;;
     esac
 done
@@ -106,12 +106,14 @@ echo "work files in $WORK" >&2
 
 if [ "$COMMITTED" = 1 ]; then
     VERSION="$("$HYGROBOND" --version)"
-    "$PY" - "$ONLY" "$VERSION" "${STUDY[*]}" "${BEVERLOO_SETTINGS[*]}" "${HEIGHT_SETTINGS[*]}" <<'PYEOF'
+    "$PY" - "$ONLY" "$VERSION" "${STUDY[*]}" "${BEVERLOO_SETTINGS[*]}" "${HEIGHT_SETTINGS[*]}" \
+        "--set bond.storage_time_h=$SATURATION_STORAGE_H" \
+        "--set bond.storage_time_h=$CAKED_OUTLETS_STORAGE_H ${OUTLET_SETTINGS[*]}" <<'PYEOF'
 import sys, os
 sys.path.insert(0, "yade-scripts")
 import manifest
 only, version, study = sys.argv[1].split(), sys.argv[2], sys.argv[3]
-extra = {"beverloo": sys.argv[4], "height": sys.argv[5]}
+extra = {"beverloo": sys.argv[4], "height": sys.argv[5], "saturation": sys.argv[6], "outlet": sys.argv[7]}
 script = "silo-studies/run_studies.sh"
 what = {
     "beverloo": "outlet diameter without bonds (dry): Beverloo fit",

@@ -24,14 +24,17 @@ BEVERLOO_SETTINGS=(--set silo.diameter_m=0.12 --set silo.fill_height_m=0.15)
 HEIGHT_SEEDS="1"
 HEIGHTS="0.072,0.144,0.18"
 HEIGHT_SETTINGS=(--set silo.wall_mobilisation_over_d=0.1)
-# Caking at the study's outlet (0.042 m, 7 d): storage times (h; t63 = 12 h) and saturations (at 12 h).
+# Caking at the study's outlet (0.042 m, 7 d): storage times (h; t63 = 12 h), and saturations at 0.5 h,
+# the shortest swept storage time at which S = 0.3 arches for both seeds (measured 2026-12-22: 0.3 h flows,
+# 0.4 h one seed arches, 0.5 h both); at 12 h, 24 times the critical storage time, the study would show little.
 STORAGE_TIMES_H="0.02,0.2,0.3,0.4,0.5,2,12"
-SATURATIONS="0.05,0.3"
-SATURATION_STORAGE_H="12"
-# Caking: outlets 4, 5.5, 7 d (S = 0.3) at a storage time of 0.2 h, the longest swept one at which the
-# 7 d outlet still flows. Measured before (docs/silo-validation.md): at 12 h and at 2 h outlets of 7, 9
-# and 11 d (of the 12 d silo) all arched for both seeds, and at 0.6 h 7 d and 11 d arched (seed 1):
-# no bracket is possible in this silo above 0.6 h, so the outlet study was moved to 0.2 h.
-CAKED_OUTLETS="0.024,0.033,0.042"
-CAKED_OUTLETS_STORAGE_H="0.2"
-OUTLET_SETTINGS=()
+SATURATIONS="0.05,0.1,0.2,0.3"
+SATURATION_STORAGE_H="0.5"
+# Caking: the critical outlet diameter with bonds that matter: outlets 7, 9, 11, 13, 15 d at 0.5 h (where the
+# 7 d outlet arches for both seeds) in a wider silo (0.144 m, 24 d; the same fill height 0.072 m, 6200
+# spheres), so that outlets up to 15 d leave a floor ledge of 4.5 d. The first outlet study (4, 5.5, 7 d
+# at 0.2 h in the 12 d silo, 2026-12-22 04:23-05:16 UTC) found only the clogging of a barely bonded bed
+# at 4-5.5 d (docs/silo-validation.md).
+CAKED_OUTLETS="0.042,0.054,0.066,0.078,0.09"
+CAKED_OUTLETS_STORAGE_H="0.5"
+OUTLET_SETTINGS=(--set silo.diameter_m=0.144)

@@ -245,7 +245,9 @@ fn the_walls_carry_the_weight_and_the_slide_mobilises_their_friction() {
     let (rain, _) = share(&[]);
     let (slid, mu) = share(&["silo.wall_mobilisation_over_d=0.1"]);
     let mu = mu.expect("a wall normal stress");
-    println!("wall share rain-filled {rain:.4}, after the slide {slid:.4}, mobilised friction {mu:.4}");
+    println!(
+        "wall share rain-filled {rain:.4}, after the slide {slid:.4}, mobilised friction {mu:.4}"
+    );
     assert!(
         rain.abs() < 0.1,
         "rain-filled: the wall carries {rain} of the weight"

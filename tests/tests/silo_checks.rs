@@ -28,9 +28,10 @@ fn sweep(file: &str) -> Vec<SweepRow> {
 }
 
 #[test]
-#[ignore = "fails on the measured rows (2026-12-22): C = 0.80 above 0.55-0.65 and a free exponent \
-            of 1.68; the study's fill (H = D) is too shallow and its smallest outlet (5.5 d) near \
-            clogging for Beverloo; docs/silo-validation.md. Tolerances not widened."]
+#[ignore = "fails on the measured rows (2026-12-22, the 20 d silo filled to 25 d): C = 0.47 +- 0.05 \
+            below 0.55-0.65 and k = 1.26 just below 1.3 (the free exponent 2.41 +- 1.25 passes, \
+            unresolved); the earlier 12 d silo gave C = 0.80; docs/silo-validation.md. \
+            Tolerances not widened."]
 fn beverloo_c_and_k_in_the_literature_range_and_the_five_halves_power() {
     let rows = sweep("silo/silo_beverloo.csv");
     assert!(

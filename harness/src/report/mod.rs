@@ -3,5 +3,6 @@
 
 pub mod calibration;
 pub mod plot;
+pub mod progress;
 pub mod sweep;
 pub mod table;

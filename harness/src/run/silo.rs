@@ -7,17 +7,15 @@
 use crate::error::CliError;
 use crate::output::{self, RunDir, Status};
 use crate::report::plot::{xy_chart, Series, Style};
+use crate::report::progress::PhaseProgress;
 use crate::run::threads::with_threads;
 use hygrobond_dem::config::silo::SiloConfig;
 use hygrobond_dem::experiment::silo::{
     self, discharge, fill, storage, ProfileRow, SiloCheckpoint, SiloObserver, SiloResult, Stage,
 };
 use hygrobond_dem::World;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use std::cell::Cell;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
+use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 /// The checkpoints.
@@ -111,11 +109,7 @@ pub fn load_config(o: &SiloOptions) -> Result<SiloConfig, CliError> {
 struct Outputs {
     dir: PathBuf,
     vtk: bool,
-    bar: Option<ProgressBar>,
-    quiet: bool,
-    phase: String,
-    interrupt: Arc<AtomicBool>,
-    cut: Cell<bool>,
+    progress: PhaseProgress,
     write_error: Option<CliError>,
 }
 
@@ -125,37 +119,15 @@ impl Outputs {
             self.write_error = Some(e);
         }
     }
-    fn finish_bar(&mut self) {
-        if let Some(b) = self.bar.take() {
-            b.finish_and_clear();
-        }
-    }
 }
 
 impl SiloObserver for Outputs {
     fn phase(&mut self, name: &str, budget: u64) {
-        self.finish_bar();
-        self.phase = name.to_string();
-        if self.quiet {
-            return;
-        }
-        let bar = ProgressBar::with_draw_target(Some(budget), ProgressDrawTarget::stderr());
-        bar.set_style(
-            ProgressStyle::with_template(
-                "{prefix:>10} [{elapsed_precise}] {bar:30} {pos}/{len} steps (limit) {msg}",
-            )
-            .expect("template")
-            .progress_chars("=> "),
-        );
-        bar.set_prefix(name.to_string());
-        self.bar = Some(bar);
+        self.progress.start(name, budget);
     }
 
     fn progress(&mut self, steps: u64, status: &str) {
-        if let Some(b) = &self.bar {
-            b.set_position(steps);
-            b.set_message(status.to_string());
-        }
+        self.progress.set(steps, status);
     }
 
     fn snapshot(&mut self, moment: &str, world: &World) {
@@ -167,7 +139,7 @@ impl SiloObserver for Outputs {
     }
 
     fn checkpoint(&mut self, cp: &SiloCheckpoint) {
-        if self.cut.get() {
+        if self.progress.was_cut() {
             return; // an unfinished phase is no checkpoint
         }
         let name = match cp.stage {
@@ -191,17 +163,7 @@ impl SiloObserver for Outputs {
     }
 
     fn stop(&self) -> bool {
-        let stop = self.interrupt.load(Ordering::Relaxed);
-        if stop {
-            self.cut.set(true);
-        }
-        stop
-    }
-}
-
-impl Drop for Outputs {
-    fn drop(&mut self) {
-        self.finish_bar();
+        self.progress.stop()
     }
 }
 
@@ -344,14 +306,12 @@ pub fn execute(o: &SiloOptions) -> Result<SiloRun, CliError> {
     }
     let flag = crate::run::uct::interrupt_flag()?;
     flag.store(false, Ordering::Relaxed);
+    let mut progress = PhaseProgress::new(o.quiet, 10);
+    progress.stop_on(flag);
     let mut outs = Outputs {
         dir: out_dir.clone(),
         vtk: c.base.run.output.vtk,
-        bar: None,
-        quiet: o.quiet,
-        phase: String::new(),
-        interrupt: flag,
-        cut: Cell::new(false),
+        progress,
         write_error: None,
     };
     let ran = with_threads(c.base.run.numerics.threads, || {
@@ -359,19 +319,19 @@ pub fn execute(o: &SiloOptions) -> Result<SiloRun, CliError> {
             Some(cp) => cp,
             None => fill::run(&c, &mut outs)?,
         };
-        if outs.cut.get() {
+        if outs.progress.was_cut() {
             return Ok(None);
         }
         if cp.stage == Stage::Filled {
             cp = storage::run(&c, cp, &mut outs)?;
         }
-        if outs.cut.get() {
+        if outs.progress.was_cut() {
             return Ok(None);
         }
         Ok::<_, CliError>(Some(discharge::run(&c, cp, &mut outs, started)?))
     });
-    let phase = outs.phase.clone();
-    let cut = outs.cut.get();
+    let phase = outs.progress.phase.clone();
+    let cut = outs.progress.was_cut();
     let mut write_error = outs.write_error.take();
     drop(outs);
     let result = match ran {

@@ -12,12 +12,11 @@
 
 use crate::error::CliError;
 use crate::output::{self, RunDir, Status};
+use crate::report::progress::PhaseProgress;
 use crate::run::threads::with_threads;
 use hygrobond_dem::config::Config;
 use hygrobond_dem::experiment::uct::{self, Checkpoint, Observer, UctResult};
 use hygrobond_dem::World;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use std::cell::Cell;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, OnceLock};
@@ -116,12 +115,7 @@ pub(crate) fn interrupt_flag() -> Result<Arc<AtomicBool>, CliError> {
 pub struct Outputs {
     dir: Option<PathBuf>,
     vtk: bool,
-    bar: Option<ProgressBar>,
-    quiet: bool,
-    phase: String,
-    interrupt: Arc<AtomicBool>,
-    /// Set when a phase was cut short by [`Observer::stop`].
-    cut: Cell<bool>,
+    progress: PhaseProgress,
     /// The first write error (the run goes on; the error is reported at the end).
     pub write_error: Option<CliError>,
     pub checkpoint_path: Option<PathBuf>,
@@ -138,11 +132,7 @@ impl Outputs {
         Ok(Self {
             dir,
             vtk,
-            bar: None,
-            quiet,
-            phase: String::new(),
-            interrupt: Arc::new(AtomicBool::new(false)),
-            cut: Cell::new(false),
+            progress: PhaseProgress::new(quiet, 12),
             write_error: None,
             checkpoint_path: None,
         })
@@ -150,13 +140,13 @@ impl Outputs {
 
     /// Stop at the next step once `flag` is set.
     pub fn stop_on(mut self, flag: Arc<AtomicBool>) -> Self {
-        self.interrupt = flag;
+        self.progress.stop_on(flag);
         self
     }
 
     /// True if a phase ended early because of [`Observer::stop`].
     pub fn was_cut(&self) -> bool {
-        self.cut.get()
+        self.progress.was_cut()
     }
 
     fn record(&mut self, r: Result<(), CliError>) {
@@ -166,38 +156,15 @@ impl Outputs {
             }
         }
     }
-
-    fn finish_bar(&mut self) {
-        if let Some(b) = self.bar.take() {
-            b.finish_and_clear();
-        }
-    }
 }
 
 impl Observer for Outputs {
     fn phase(&mut self, name: &str, budget: u64) {
-        self.finish_bar();
-        self.phase = name.to_string();
-        if self.quiet {
-            return;
-        }
-        let bar = ProgressBar::with_draw_target(Some(budget), ProgressDrawTarget::stderr());
-        bar.set_style(
-            ProgressStyle::with_template(
-                "{prefix:>12} [{elapsed_precise}] {bar:30} {pos}/{len} steps (limit) {msg}",
-            )
-            .expect("template")
-            .progress_chars("=> "),
-        );
-        bar.set_prefix(name.to_string());
-        self.bar = Some(bar);
+        self.progress.start(name, budget);
     }
 
     fn progress(&mut self, steps: u64, status: &str) {
-        if let Some(b) = &self.bar {
-            b.set_position(steps);
-            b.set_message(status.to_string());
-        }
+        self.progress.set(steps, status);
     }
 
     fn snapshot(&mut self, moment: &str, world: &World) {
@@ -223,17 +190,7 @@ impl Observer for Outputs {
     }
 
     fn stop(&self) -> bool {
-        let stop = self.interrupt.load(Ordering::Relaxed);
-        if stop {
-            self.cut.set(true);
-        }
-        stop
-    }
-}
-
-impl Drop for Outputs {
-    fn drop(&mut self) {
-        self.finish_bar();
+        self.progress.stop()
     }
 }
 
@@ -331,7 +288,7 @@ pub fn execute(opts: &UctOptions) -> Result<UctRun, CliError> {
         }
         Ok::<_, CliError>(Some(uct::crush_from(&c.run, cp, &mut outs, started)?))
     });
-    let phase = outs.phase.clone();
+    let phase = outs.progress.phase.clone();
     let cut = outs.was_cut();
     let mut write_error = outs.write_error.take();
     drop(outs);
