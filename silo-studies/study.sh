@@ -30,11 +30,11 @@ HEIGHT_SETTINGS=(--set silo.wall_mobilisation_over_d=0.1)
 STORAGE_TIMES_H="0.02,0.2,0.3,0.4,0.5,2,12"
 SATURATIONS="0.05,0.1,0.2,0.3"
 SATURATION_STORAGE_H="0.5"
-# Caking: the critical outlet diameter with bonds that matter: outlets 7, 9, 11, 13, 15 d at 0.5 h (where the
-# 7 d outlet arches for both seeds) in a wider silo (0.144 m, 24 d; the same fill height 0.072 m, 6200
-# spheres), so that outlets up to 15 d leave a floor ledge of 4.5 d. The first outlet study (4, 5.5, 7 d
-# at 0.2 h in the 12 d silo, 2026-12-22 04:23-05:16 UTC) found only the clogging of a barely bonded bed
-# at 4-5.5 d (docs/silo-validation.md).
-CAKED_OUTLETS="0.042,0.054,0.066,0.078,0.09"
-CAKED_OUTLETS_STORAGE_H="0.5"
+# Caking: the critical outlet diameter with bonds that matter: outlets 5, 6, 7, 9, 11 d at 0.4 h, the critical
+# storage time of the 7 d outlet (half the seeds arch there), in a wider silo (0.144 m, 24 d; the same fill
+# height 0.072 m, 6200 spheres). At 0.5 h every outlet of 7-15 d arched (docs/data/silo-outlet-0.5h/); the
+# first outlet study (4, 5.5, 7 d at 0.2 h in the 12 d silo, 2026-12-22 04:23-05:16 UTC) found only the
+# clogging of a barely bonded bed at 4-5.5 d (docs/silo-validation.md).
+CAKED_OUTLETS="0.03,0.036,0.042,0.054,0.066"
+CAKED_OUTLETS_STORAGE_H="0.4"
 OUTLET_SETTINGS=(--set silo.diameter_m=0.144)
