@@ -1,0 +1,9 @@
+import csv, sys, numpy as np
+from scipy.optimize import least_squares
+rows = list(csv.DictReader(open(sys.argv[1])))
+D0 = np.array([float(r['value']) for r in rows]); W = np.array([float(r['mean_flow_rate_kg_s']) for r in rows])
+rho = np.array([float(r['bulk_density_kg_m3']) for r in rows]); d = 0.006; g = 9.81
+def res(p):
+    c, k = p
+    return np.log(W) - np.log(c * rho * np.sqrt(g) * np.clip(D0 - k * d, 1e-9, None) ** 2.5)
+f = least_squares(res, [0.6, 1.5]); print("C %.3f k %.2f rms %.3f" % (f.x[0], f.x[1], np.sqrt(np.mean(f.fun**2))))
