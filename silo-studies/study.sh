@@ -9,7 +9,8 @@
 STUDY=(--set silo.diameter_m=0.072 --set silo.fill_height_m=0.072 --set silo.outlet_diameter_m=0.042
        --set silo.discharge_time_s=1.0 --set silo.flow_stop_time_s=0.3
        --set numerics.threads=1 --set output.vtk=false)
-SEEDS="1,2"
+# Seeds 1-4 (the first measurement had 1 and 2; a rerun reproduced their rows bit for bit).
+SEEDS="1,2,3,4"
 # Beverloo, no bonds: outlets 5.5, 6.5, 7.5, 8.5 d in a wider and deeper silo than the rest (20 d wide,
 # filled to 25 d, about 9000 spheres: the outlet at most 0.43 D, the head above 0.6 D while the rate is
 # measured), because in the 12 d silo filled to 1 D the largest outlets emptied most of the bed within
@@ -25,13 +26,14 @@ HEIGHT_SEEDS="1"
 HEIGHTS="0.072,0.144,0.18"
 HEIGHT_SETTINGS=(--set silo.wall_mobilisation_over_d=0.1)
 # Caking at the study's outlet (0.042 m, 7 d): storage times (h; t63 = 12 h), and saturations at 0.5 h,
-# the shortest swept storage time at which S = 0.3 arches for both seeds (measured 2026-12-22: 0.3 h flows,
-# 0.4 h one seed arches, 0.5 h both); at 12 h, 24 times the critical storage time, the study would show little.
+# the shortest swept storage time at which S = 0.3 arches for every seed (measured 2026-12-22, seeds 1-4:
+# 0.2 h flows, 0.3 h one seed arches, 0.4 h three, 0.5 h all); at 12 h, 30-40 times the critical storage
+# time, the study would show little.
 STORAGE_TIMES_H="0.02,0.2,0.3,0.4,0.5,2,12"
 SATURATIONS="0.05,0.1,0.2,0.3"
 SATURATION_STORAGE_H="0.5"
-# Caking: the critical outlet diameter with bonds that matter: outlets 5, 6, 7, 9, 11 d at 0.4 h, the critical
-# storage time of the 7 d outlet (half the seeds arch there), in a wider silo (0.144 m, 24 d; the same fill
+# Caking: the critical outlet diameter with bonds that matter: outlets 5, 6, 7, 9, 11 d at 0.4 h, near the
+# critical storage time of the 7 d outlet (0.3-0.4 h), in a wider silo (0.144 m, 24 d; the same fill
 # height 0.072 m, 6200 spheres). At 0.5 h every outlet of 7-15 d arched (docs/data/silo-outlet-0.5h/); the
 # first outlet study (4, 5.5, 7 d at 0.2 h in the 12 d silo, 2026-12-22 04:23-05:16 UTC) found only the
 # clogging of a barely bonded bed at 4-5.5 d (docs/silo-validation.md).

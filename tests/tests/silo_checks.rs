@@ -28,9 +28,9 @@ fn sweep(file: &str) -> Vec<SweepRow> {
 }
 
 #[test]
-#[ignore = "fails on the measured rows (2026-12-22, the 20 d silo filled to 25 d): C = 0.47 +- 0.05 \
-            below 0.55-0.65 and k = 1.26 just below 1.3 (the free exponent 2.41 +- 1.25 passes, \
-            unresolved); the earlier 12 d silo gave C = 0.80; docs/silo-validation.md. \
+#[ignore = "fails on the measured rows (2026-12-22, the 20 d silo filled to 25 d, seeds 1-4): \
+            C = 0.488 +- 0.024 below 0.55-0.65 (k = 1.33 +- 0.10 and the free exponent 2.50 pass); \
+            the material's rolling resistance lowers C; docs/silo-validation.md. \
             Tolerances not widened."]
 fn beverloo_c_and_k_in_the_literature_range_and_the_five_halves_power() {
     let rows = sweep("silo/silo_beverloo.csv");

@@ -6,4 +6,7 @@ rho = np.array([float(r['bulk_density_kg_m3']) for r in rows]); d = 0.006; g = 9
 def res(p):
     c, k = p
     return np.log(W) - np.log(c * rho * np.sqrt(g) * np.clip(D0 - k * d, 1e-9, None) ** 2.5)
-f = least_squares(res, [0.6, 1.5]); print("C %.3f k %.2f rms %.3f" % (f.x[0], f.x[1], np.sqrt(np.mean(f.fun**2))))
+f = least_squares(res, [0.6, 1.5])
+cov = np.linalg.inv(f.jac.T @ f.jac) * np.sum(f.fun**2) / (len(W) - 2)  # standard errors as the harness's
+print("C %.3f +- %.3f k %.2f +- %.2f rms %.3f" % (f.x[0], np.sqrt(cov[0, 0]), f.x[1], np.sqrt(cov[1, 1]),
+                                                 np.sqrt(np.mean(f.fun**2))))

@@ -279,6 +279,8 @@ pub fn run(
         storage: storage.wall_time_s,
         discharge: wall_discharge,
     };
+    let filled_wall = super::measure::wall_state(&cp.fill.profile, &g, cp.fill.fill_height_m);
+    let stored_wall = super::measure::wall_state(&storage.profile, &g, storage.fill_height_m);
     Ok(SiloResult {
         particles: filled,
         particle_diameter_m: c.base.packing.particles.diameter_m,
@@ -291,26 +293,10 @@ pub fn run(
         hopper_half_angle_deg: g.half_angle_rad.to_degrees(),
         youngs_modulus_pa: s.youngs_modulus_pa,
         wall_friction: c.base.packing.walls.sliding_friction,
-        lateral_pressure_ratio: super::measure::mean_lateral_ratio(
-            &cp.fill.profile,
-            &g,
-            cp.fill.fill_height_m,
-        ),
-        lateral_pressure_ratio_stored: super::measure::mean_lateral_ratio(
-            &storage.profile,
-            &g,
-            storage.fill_height_m,
-        ),
-        wall_friction_mobilised: super::measure::mobilised_wall_friction(
-            &cp.fill.profile,
-            &g,
-            cp.fill.fill_height_m,
-        ),
-        wall_friction_mobilised_stored: super::measure::mobilised_wall_friction(
-            &storage.profile,
-            &g,
-            storage.fill_height_m,
-        ),
+        lateral_pressure_ratio: filled_wall.0,
+        lateral_pressure_ratio_stored: stored_wall.0,
+        wall_friction_mobilised: filled_wall.1,
+        wall_friction_mobilised_stored: stored_wall.1,
         bonds_enabled: c.bond_enabled,
         bonds_created: storage.bonds_created,
         mean_bond_radius_over_dp: storage.mean_bond_radius_over_dp,

@@ -256,32 +256,48 @@ pub fn side_wall_area(g: &Geometry, z1: f64, z2: f64) -> f64 {
     cyl + cone
 }
 
-/// The mean lateral ratio over the middle of the fill: the slices whose
-/// middle lies between 0.25 and 0.75 of the fill height `h` and above the
-/// hopper; `None` if none has one.
+/// The middle of the fill: the slices whose middle lies between 0.25 and
+/// 0.75 of the fill height `h` and above the hopper.
+fn middle_of_fill<'a>(
+    rows: &'a [ProfileRow],
+    g: &Geometry,
+    h: f64,
+) -> impl Iterator<Item = &'a ProfileRow> {
+    let floor = g.hopper_height;
+    rows.iter()
+        .filter(move |r| r.z_m >= 0.25 * h && r.z_m <= 0.75 * h && r.z_m >= floor)
+}
+
+/// The mean lateral ratio over the middle of the fill
+/// ([`middle_of_fill`]); `None` if no slice there has one.
 pub fn mean_lateral_ratio(rows: &[ProfileRow], g: &Geometry, h: f64) -> Option<f64> {
-    let k: Vec<f64> = rows
-        .iter()
-        .filter(|r| r.z_m >= 0.25 * h && r.z_m <= 0.75 * h && r.z_m >= g.hopper_height)
+    let k: Vec<f64> = middle_of_fill(rows, g, h)
         .filter_map(|r| r.lateral_ratio)
         .collect();
     (!k.is_empty()).then(|| k.iter().sum::<f64>() / k.len() as f64)
 }
 
-/// The wall friction mobilised over the middle of the fill (the slices of
-/// [`mean_lateral_ratio`]): the side walls' upward shear over their normal
+/// The wall friction mobilised over the middle of the fill
+/// ([`middle_of_fill`]): the side walls' upward shear over their normal
 /// force, summed over those slices (`sum tau_w / sum sigma_w`, each slice
 /// weighted by its wall area, equal for the cylinder); `None` without a
 /// normal force there. Janssen's solution assumes it equals the wall's
 /// friction coefficient (full mobilisation).
 pub fn mobilised_wall_friction(rows: &[ProfileRow], g: &Geometry, h: f64) -> Option<f64> {
     let (mut tau, mut sigma) = (0.0, 0.0);
-    for r in rows
-        .iter()
-        .filter(|r| r.z_m >= 0.25 * h && r.z_m <= 0.75 * h && r.z_m >= g.hopper_height)
-    {
+    for r in middle_of_fill(rows, g, h) {
         tau += r.wall_shear_stress_pa;
         sigma += r.wall_normal_stress_pa;
     }
     (sigma > 0.0).then(|| tau / sigma)
+}
+
+/// The wall state of a fill of height `h`: the mean lateral ratio `K` and
+/// the mobilised wall friction over its middle
+/// ([`mean_lateral_ratio`], [`mobilised_wall_friction`]).
+pub fn wall_state(rows: &[ProfileRow], g: &Geometry, h: f64) -> (Option<f64>, Option<f64>) {
+    (
+        mean_lateral_ratio(rows, g, h),
+        mobilised_wall_friction(rows, g, h),
+    )
 }
