@@ -387,13 +387,20 @@ impl BondingPlan {
 /// With a storage history (`[storage]`) each bond is sized from its local
 /// conditions by `crate::conditions`.
 pub fn create_bonds(c: &Config, world: &World, porosity: f64) -> Result<BondSummary, DemError> {
-    let plan = BondingPlan::new(
-        &c.run.moisture,
-        &c.run.bond,
-        porosity,
-        c.packing.particles.youngs_modulus_pa,
-    )?
-    .with_packing_reference(world)?;
+    create_bonds_with_modulus(c, world, porosity, c.packing.particles.youngs_modulus_pa)
+}
+
+/// [`create_bonds`] with the bond stiffnesses (17)-(19) from
+/// `youngs_modulus_pa` (Pa) instead of `particles.youngs_modulus_pa`: the
+/// silo's reduced modulus (`silo.youngs_modulus_pa`).
+pub fn create_bonds_with_modulus(
+    c: &Config,
+    world: &World,
+    porosity: f64,
+    youngs_modulus_pa: f64,
+) -> Result<BondSummary, DemError> {
+    let plan = BondingPlan::new(&c.run.moisture, &c.run.bond, porosity, youngs_modulus_pa)?
+        .with_packing_reference(world)?;
     if !c.run.storage.has_history() {
         return plan.bonds(world);
     }

@@ -261,3 +261,38 @@ fn the_walls_carry_the_weight_and_the_slide_mobilises_their_friction() {
         "mobilised friction {mu} (coefficient 0.27)"
     );
 }
+
+/// The silo's storage sizes its bonds through the compression test's path,
+/// `[storage]` included: under a one-point history at 20 C (the saturation
+/// held, `storage.moisture = "saturation"`) every bond equals, to the bit,
+/// the constant path's at `bond.temperature_c = 20` on the same filled bed
+/// (the equivalent-time rule of one piece is (14), docs/humidity-history.md),
+/// and differs from the default's (solubility 1), so a history the silo
+/// ignored would fail here.
+#[test]
+fn the_storage_history_sizes_the_silos_bonds() {
+    let stored = |extra: &[&str]| {
+        let c = small(&[&["bond.storage_time_h=0.5"], extra].concat());
+        let filled = fill::run(&small(&["bond.storage_time_h=0.5"]), &mut Quiet).unwrap();
+        let cp = storage::run(&c, filled, &mut Quiet).unwrap();
+        let bonds = format!("{:?}", cp.world.bonds());
+        (cp.storage.unwrap().mean_bond_radius_over_dp, bonds)
+    };
+    let (rb_default, default) = stored(&[]);
+    let (rb_constant, constant) = stored(&["bond.temperature_c=20"]);
+    let (rb_history, history) = stored(&[
+        "storage.moisture=\"saturation\"",
+        "storage.history=[{ time_h = 0, rh_pct = 60, temperature_c = 20 }]",
+    ]);
+    println!("mean R_B/dp: default {rb_default}, 20 C {rb_constant}, history {rb_history}");
+    assert!(rb_default > 0.0 && !default.is_empty());
+    assert_eq!(
+        history, constant,
+        "the history's bonds are the constant path's"
+    );
+    assert_ne!(
+        constant, default,
+        "20 C changes the solubility and so the bonds"
+    );
+    assert!((rb_constant / rb_default - 1.0).abs() > 1e-3);
+}

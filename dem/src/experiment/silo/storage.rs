@@ -1,8 +1,10 @@
 //! Storage: the bonds of the caked bulk. On the settled bed, which carries
 //! its own weight (the consolidation pressure is the bulk's, no plate),
 //! every pair within `a_max` (`bond.range_over_dp`, as in the compression
-//! test) gets a bond sized by [`BondingPlan`] from its own gap, the
-//! saturation and the storage time; the bulk's porosity for (2) is the
+//! test) gets a bond sized by the compression test's path
+//! ([`create_bonds_with_modulus`]) from its own gap, the saturation and the
+//! storage time, or from its local conditions under a `[storage]` history
+//! and field (`crate::conditions`); the bulk's porosity for (2) is the
 //! bed's, measured in the middle band of the fill. The bonds see the
 //! stress through the gaps: the pairs pressed together by the weight above
 //! overlap and get the larger bonds of negative gaps. The bonds are
@@ -11,7 +13,7 @@
 
 use super::fill::{blown_up, mean_speed, params};
 use super::{measure, SiloCheckpoint, SiloObserver, Stage, StorageSummary};
-use crate::bonding::BondingPlan;
+use crate::bonding::create_bonds_with_modulus;
 use crate::config::silo::SiloConfig;
 use crate::error::DemError;
 use crate::experiment::uct::bond_law;
@@ -37,13 +39,7 @@ pub fn run(
     let mut bonds_created = 0u64;
     let mut mean_rb = 0.0;
     if c.bond_enabled {
-        let plan = BondingPlan::new(
-            &c.base.run.moisture,
-            &c.base.run.bond,
-            porosity,
-            s.youngs_modulus_pa,
-        )?;
-        let summary = plan.bonds(world)?;
+        let summary = create_bonds_with_modulus(&c.base, world, porosity, s.youngs_modulus_pa)?;
         let law = bond_law(&c.base.run);
         let mut bonds = summary.bonds;
         if law.replaces_contact() {
