@@ -296,3 +296,71 @@ fn the_storage_history_sizes_the_silos_bonds() {
     );
     assert!((rb_constant / rb_default - 1.0).abs() > 1e-3);
 }
+
+/// A lognormal fill (by mass, 3-6 mm): the rain draws the distribution
+/// (every radius inside its bounds, the mean sphere volume within four
+/// standard errors of the closed form), the count is the silo's volume at
+/// the fill's solid fraction over that mean volume, the time step is no
+/// longer than the bound of the smallest sphere the distribution can
+/// draw (the first batch alone need not hold it), bonds form between
+/// unequal spheres, and the masses balance after the discharge.
+#[test]
+fn a_size_distribution_fills_bonds_and_discharges() {
+    let dist = "particles.size_distribution={ kind = \"lognormal\", d50_m = 0.0045, gsd = 1.3, \
+                min_m = 0.003, max_m = 0.006, basis = \"mass\" }";
+    let c = small(&[dist, "bond.storage_time_h=0.5"]);
+    let p = &c.base.packing.particles;
+    let sizes = p.number_sizes();
+    let cp = fill::run(&c, &mut Quiet).unwrap();
+    let r = &cp.world.particles.radius;
+    assert_eq!(r.len(), fill::particle_count(&c, &cp.geometry));
+    assert!(r.iter().all(|&x| (0.0015..=0.003).contains(&x)));
+    let vols: Vec<f64> = r
+        .iter()
+        .map(|x| 4.0 / 3.0 * std::f64::consts::PI * x.powi(3))
+        .collect();
+    let n = vols.len() as f64;
+    let mean = vols.iter().sum::<f64>() / n;
+    let sd = (vols.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let expected = sizes.mean_volume_m3();
+    assert!(
+        (mean - expected).abs() < 4.0 * sd / n.sqrt(),
+        "mean sphere volume {mean:e} vs {expected:e} (sd {sd:e}, n {n})"
+    );
+    let nv = &c.base.run.numerics;
+    let bound = hygrobond_dem::step::timestep::before_packing(
+        &fill::materials(&c)[0],
+        0.0015,
+        0.003,
+        c.base.run.contact_model().normal,
+        nv.time_step_safety,
+        nv.spring_time_step_safety,
+    );
+    assert!(
+        cp.time_step_s <= bound.dt,
+        "{} > {}",
+        cp.time_step_s,
+        bound.dt
+    );
+    let stored = storage::run(&c, cp, &mut Quiet).unwrap();
+    let bonds = stored.world.bonds();
+    let rad = &stored.world.particles.radius;
+    let unequal = bonds
+        .iter()
+        .filter(|b| (rad[b.i as usize] / rad[b.j as usize] - 1.0).abs() > 0.05)
+        .count();
+    assert!(
+        unequal > bonds.len() / 4,
+        "{unequal} of {} bonds",
+        bonds.len()
+    );
+    assert!(bonds.iter().all(|b| b.radius.is_finite() && b.radius > 0.0));
+    let res = discharge::run(&c, stored, &mut Quiet, std::time::Instant::now()).unwrap();
+    assert_eq!(res.particle_diameter_m, p.nominal_diameter_m());
+    assert_eq!(
+        res.discharged_particles + res.residual_particles,
+        res.particles
+    );
+    let total = res.discharged_mass_kg + res.residual_mass_kg;
+    assert!(((total - res.filled_mass_kg) / res.filled_mass_kg).abs() < 1e-12);
+}

@@ -58,6 +58,18 @@ impl ParticlesConfig {
         }
     }
 
+    /// The mean sphere volume (m^3) by number: `pi/6 diameter_m^3` for
+    /// "spread" (as the fill's count has always taken it), otherwise the
+    /// distribution's, in closed form.
+    pub fn mean_volume_m3(&self) -> f64 {
+        match self.size_distribution {
+            super::size_distribution::SizeDistribution::Spread => {
+                std::f64::consts::PI / 6.0 * self.diameter_m.powi(3)
+            }
+            _ => self.number_sizes().mean_volume_m3(),
+        }
+    }
+
     /// The particle material of this section (default: urea prills).
     pub fn material(&self) -> crate::state::Material {
         crate::state::Material {

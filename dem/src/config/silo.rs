@@ -326,17 +326,6 @@ impl SiloConfig {
                 ),
             ));
         }
-        let dist = self.base.packing.particles.size_distribution;
-        if dist != super::size_distribution::SizeDistribution::Spread {
-            return Err(DemError::config(
-                "particles.size_distribution",
-                format!(
-                    "particles.size_distribution = {dist:?}: the silo fills spheres of \
-                     particles.diameter_m with particles.size_spread; size distributions are \
-                     the compression test's so far"
-                ),
-            ));
-        }
         for r in rows(self) {
             if r.applies && !r.valid.contains(r.value) {
                 return Err(DemError::OutOfRange {
@@ -354,7 +343,7 @@ impl SiloConfig {
 /// between 2 d and the silo's diameter; the cylinder holds at least 4 d.
 pub fn rows(c: &SiloConfig) -> Vec<Row> {
     let s = &c.silo;
-    let d = c.base.packing.particles.diameter_m;
+    let d = c.base.packing.particles.nominal_diameter_m();
     let row = |key, value, valid| Row {
         key,
         value,

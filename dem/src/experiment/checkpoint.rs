@@ -103,12 +103,7 @@ pub fn particle_count(c: &PackingConfig) -> usize {
     }
     let r = 0.5 * c.test.cylinder_diameter_m;
     let v = std::f64::consts::PI * r * r * c.test.cylinder_height_m;
-    let vp = match c.particles.size_distribution {
-        crate::config::size_distribution::SizeDistribution::Spread => {
-            std::f64::consts::PI / 6.0 * c.particles.diameter_m.powi(3)
-        }
-        _ => c.particles.number_sizes().mean_volume_m3(),
-    };
+    let vp = c.particles.mean_volume_m3();
     (c.test.fill_solid_fraction * v / vp).round().max(1.0) as usize
 }
 

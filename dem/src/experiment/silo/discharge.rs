@@ -283,7 +283,7 @@ pub fn run(
     let stored_wall = super::measure::wall_state(&storage.profile, &g, storage.fill_height_m);
     Ok(SiloResult {
         particles: filled,
-        particle_diameter_m: c.base.packing.particles.diameter_m,
+        particle_diameter_m: c.base.packing.particles.nominal_diameter_m(),
         bulk_density_kg_m3: storage.bulk_density_kg_m3,
         bulk_density_filled_kg_m3: cp.fill.bulk_density_kg_m3,
         porosity: storage.porosity,

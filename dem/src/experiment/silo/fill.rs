@@ -7,7 +7,7 @@
 use super::geometry::{self, Geometry};
 use super::{measure, FillSummary, SiloCheckpoint, SiloObserver, Stage};
 use crate::config::silo::SiloConfig;
-use crate::config::size_distribution::NumberSizes;
+use crate::config::size_distribution::{NumberSizes, SizeDistribution};
 use crate::error::DemError;
 use crate::experiment::fill::{fill_cylinder, LOOSE_FRACTION};
 use crate::math::Vec3;
@@ -91,7 +91,7 @@ pub fn particle_count(c: &SiloConfig, g: &Geometry) -> usize {
     if p.count > 0 {
         return p.count;
     }
-    let vp = std::f64::consts::PI / 6.0 * p.diameter_m.powi(3);
+    let vp = p.mean_volume_m3();
     (c.silo.fill_solid_fraction * g.volume_below(c.silo.fill_height_m) / vp)
         .round()
         .max(1.0) as usize
@@ -165,6 +165,26 @@ pub fn preflight(c: &SiloConfig, g: &Geometry) -> Result<usize, DemError> {
     Ok(count)
 }
 
+/// The time step from the first batch; for a size distribution, no longer
+/// than the bound of its smallest sphere (a later batch may hold a smaller
+/// one than the first). "spread" keeps the first batch's bound.
+fn first_batch_time_step(c: &SiloConfig, world: &World, d_min: f64, d_max: f64) -> f64 {
+    let n = &c.base.run.numerics;
+    let dt = timestep::critical(world, n.time_step_safety, n.spring_time_step_safety);
+    if c.base.packing.particles.size_distribution == SizeDistribution::Spread {
+        return dt;
+    }
+    let bound = timestep::before_packing(
+        &world.materials[0],
+        0.5 * d_min,
+        0.5 * d_max,
+        world.contact_model.normal,
+        n.time_step_safety,
+        n.spring_time_step_safety,
+    );
+    dt.min(bound.dt)
+}
+
 /// Mobilise the wall friction: the cylinder slides up by
 /// `silo.wall_mobilisation_over_d` diameters at
 /// `silo.wall_mobilisation_speed_m_s` (its shape is unchanged: a cylinder
@@ -180,7 +200,7 @@ fn mobilise_wall_friction(
     obs: &mut dyn SiloObserver,
 ) -> Result<bool, DemError> {
     let s = &c.silo;
-    let d = c.base.packing.particles.diameter_m;
+    let d = c.base.packing.particles.nominal_diameter_m();
     let u = s.wall_mobilisation_speed_m_s;
     let slide = (s.wall_mobilisation_over_d * d / u / p.dt).ceil() as u64;
     p.local_damping = s.local_damping_settle;
@@ -212,16 +232,12 @@ pub fn run(c: &SiloConfig, obs: &mut dyn SiloObserver) -> Result<SiloCheckpoint,
     let t0 = Instant::now();
     let pk = &c.base.packing;
     let s = &c.silo;
-    let d = pk.particles.diameter_m;
+    let d = pk.particles.nominal_diameter_m();
+    let sizes = pk.particles.number_sizes();
+    let (d_min, d_max) = sizes.diameter_range();
     let g0 = Geometry::new(s, 0.0);
     let count = preflight(c, &g0)?;
-    let rain = Rain::plan(
-        count,
-        s.rain_batches as usize,
-        d * (1.0 + pk.particles.size_spread),
-        s.fill_height_m,
-        &g0,
-    );
+    let rain = Rain::plan(count, s.rain_batches as usize, d_max, s.fill_height_m, &g0);
     let g = Geometry::new(s, 2.0 * rain.top(d) + 1.0);
     let mut world = World::new(
         materials(c),
@@ -230,13 +246,12 @@ pub fn run(c: &SiloConfig, obs: &mut dyn SiloObserver) -> Result<SiloCheckpoint,
     );
     let walls = geometry::build(&mut world, &g);
     let batches = count.div_ceil(rain.per_batch);
-    let sizes = pk.particles.number_sizes();
     let mut released = rain.release(&mut world, 0, &sizes, s.seed, &g);
     let n = &c.base.run.numerics;
     let dt = if n.time_step_s > 0.0 {
         n.time_step_s
     } else {
-        timestep::critical(&world, n.time_step_safety, n.spring_time_step_safety)
+        first_batch_time_step(c, &world, d_min, d_max)
     };
     let mut p = params(c, &world, dt, 0.0);
     let mut ws = StepWorkspace::new();

@@ -47,7 +47,7 @@ pub fn run(
             bonds.iter_mut().for_each(|b| b.unp = b.unp.min(0.0));
         }
         bonds_created = bonds.len() as u64;
-        let dp = cp.packing.particles.diameter_m;
+        let dp = cp.packing.particles.nominal_diameter_m();
         mean_rb = bonds.iter().map(|b| b.radius).sum::<f64>() / bonds.len().max(1) as f64 / dp;
         world.set_bonds(bonds, law);
     }
