@@ -151,7 +151,7 @@ fn a_small_run_writes_every_output_and_reruns_from_its_checkpoints() {
     }
     let header = std::fs::read_to_string(out.join("wall_stress_filled.csv")).unwrap();
     assert!(header.starts_with(
-        "z_m,wall_normal_stress_pa,vertical_stress_pa,horizontal_stress_pa,lateral_ratio,particles"
+        "z_m,wall_normal_stress_pa,wall_shear_stress_pa,vertical_stress_pa,horizontal_stress_pa,lateral_ratio,particles"
     ));
     let status: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
