@@ -16,6 +16,7 @@ use super::checkpoint::{materials, particle_count};
 use crate::bonding::BondingPlan;
 use crate::config::{limits, Config, FillingAngleMethod, PackingConfig, RunConfig, Validity};
 use crate::error::{permissive_would_help, DemError, Num};
+use crate::state::Material;
 use crate::step::timestep::{self, Bound};
 use hygrobond_kernel::policy::{CUBIC_CONTACT_ANGLE_VALIDITY, SATURATION_VALIDITY};
 use hygrobond_kernel::{KernelError, Param};
@@ -134,12 +135,24 @@ pub fn contact_bound(c: &Config) -> Bound {
     bound_with(c, n.time_step_safety, n.spring_time_step_safety)
 }
 
+/// [`contact_bound`] for the particle material `particle` instead of
+/// `[particles]`' (the silo's, with `silo.youngs_modulus_pa`).
+pub fn contact_bound_for(c: &Config, particle: &Material) -> Bound {
+    let n = &c.run.numerics;
+    bound_of(c, particle, n.time_step_safety, n.spring_time_step_safety)
+}
+
 /// The contact law's bound before the packing with the given safety factors.
 fn bound_with(c: &Config, safety: f64, spring_safety: f64) -> Bound {
-    let (r_min, r_max) = radii(&c.packing);
     let mats = materials(&c.packing.particles, &c.packing.walls);
+    bound_of(c, &mats[0], safety, spring_safety)
+}
+
+/// The bound of the fill's smallest and largest spheres of `particle`.
+fn bound_of(c: &Config, particle: &Material, safety: f64, spring_safety: f64) -> Bound {
+    let (r_min, r_max) = radii(&c.packing);
     timestep::before_packing(
-        &mats[0],
+        particle,
         r_min,
         r_max,
         c.run.contact_model().normal,

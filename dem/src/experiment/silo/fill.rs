@@ -10,8 +10,10 @@ use crate::config::silo::SiloConfig;
 use crate::config::size_distribution::{NumberSizes, SizeDistribution};
 use crate::error::DemError;
 use crate::experiment::fill::{fill_cylinder, LOOSE_FRACTION};
+use crate::experiment::preflight;
 use crate::math::Vec3;
-use crate::step::{step, timestep, Par, StepParams, StepWorkspace, World, STANDARD_GRAVITY};
+use crate::step::timestep::{self, Bound};
+use crate::step::{step, Par, StepParams, StepWorkspace, World, STANDARD_GRAVITY};
 use std::time::Instant;
 
 /// The rain's batches and where they are released.
@@ -165,24 +167,22 @@ pub fn preflight(c: &SiloConfig, g: &Geometry) -> Result<usize, DemError> {
     Ok(count)
 }
 
+/// The contact law's stability bound before the fill: the smallest and
+/// largest sphere the sizes can draw, with the silo's modulus.
+pub fn contact_bound(c: &SiloConfig) -> Bound {
+    preflight::contact_bound_for(&c.base, &materials(c)[0])
+}
+
 /// The time step from the first batch; for a size distribution, no longer
-/// than the bound of its smallest sphere (a later batch may hold a smaller
-/// one than the first). "spread" keeps the first batch's bound.
-fn first_batch_time_step(c: &SiloConfig, world: &World, d_min: f64, d_max: f64) -> f64 {
+/// than [`contact_bound`] (a later batch may hold a smaller sphere than the
+/// first). "spread" keeps the first batch's bound.
+fn first_batch_time_step(c: &SiloConfig, world: &World) -> f64 {
     let n = &c.base.run.numerics;
     let dt = timestep::critical(world, n.time_step_safety, n.spring_time_step_safety);
     if c.base.packing.particles.size_distribution == SizeDistribution::Spread {
         return dt;
     }
-    let bound = timestep::before_packing(
-        &world.materials[0],
-        0.5 * d_min,
-        0.5 * d_max,
-        world.contact_model.normal,
-        n.time_step_safety,
-        n.spring_time_step_safety,
-    );
-    dt.min(bound.dt)
+    dt.min(contact_bound(c).dt)
 }
 
 /// Mobilise the wall friction: the cylinder slides up by
@@ -234,9 +234,9 @@ pub fn run(c: &SiloConfig, obs: &mut dyn SiloObserver) -> Result<SiloCheckpoint,
     let s = &c.silo;
     let d = pk.particles.nominal_diameter_m();
     let sizes = pk.particles.number_sizes();
-    let (d_min, d_max) = sizes.diameter_range();
     let g0 = Geometry::new(s, 0.0);
     let count = preflight(c, &g0)?;
+    let d_max = sizes.diameter_range().1;
     let rain = Rain::plan(count, s.rain_batches as usize, d_max, s.fill_height_m, &g0);
     let g = Geometry::new(s, 2.0 * rain.top(d) + 1.0);
     let mut world = World::new(
@@ -251,7 +251,7 @@ pub fn run(c: &SiloConfig, obs: &mut dyn SiloObserver) -> Result<SiloCheckpoint,
     let dt = if n.time_step_s > 0.0 {
         n.time_step_s
     } else {
-        first_batch_time_step(c, &world, d_min, d_max)
+        first_batch_time_step(c, &world)
     };
     let mut p = params(c, &world, dt, 0.0);
     let mut ws = StepWorkspace::new();
