@@ -364,3 +364,20 @@ fn a_size_distribution_fills_bonds_and_discharges() {
     let total = res.discharged_mass_kg + res.residual_mass_kg;
     assert!(((total - res.filled_mass_kg) / res.filled_mass_kg).abs() < 1e-12);
 }
+
+/// A fixed time step is checked as in the compression test: one above the
+/// contacts' bound is refused before the fill, and one the contacts allow
+/// but the 12 h bonds do not (their bound is about 1.2e-5 s, the contacts'
+/// 5.3e-5 s at 5 MPa) is refused at storage, before any step with the bonds.
+#[test]
+fn a_fixed_time_step_above_the_bound_is_refused() {
+    let c = small(&["numerics.time_step_s=1e-3"]);
+    let g = geometry::Geometry::new(&c.silo, 0.0);
+    let e = fill::preflight(&c, &g).unwrap_err();
+    assert_eq!(e.key(), Some("numerics.time_step_s"), "{e}");
+    let c = small(&["numerics.time_step_s=4e-5"]);
+    let filled = fill::run(&c, &mut Quiet).unwrap();
+    let e = storage::run(&c, filled, &mut Quiet).unwrap_err();
+    assert_eq!(e.key(), Some("numerics.time_step_s"), "{e}");
+    assert!(e.to_string().contains("bonds"), "{e}");
+}

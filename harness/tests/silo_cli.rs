@@ -61,6 +61,9 @@ fn bad_silo_input_is_refused_naming_the_key() {
         ("bond.enabled=yes", "bond.enabled"),
         ("test.seed=2", "test.seed"),
         ("particles.diameter_m=0", "particles.diameter_m"),
+        // Above the 6 mm spheres' Rayleigh bound at 5 MPa (5.3e-5 s with the
+        // safety factor): refused before the fill, not left to blow up.
+        ("numerics.time_step_s=1e-3", "numerics.time_step_s"),
     ] {
         let o = hygrobond(&[
             "silo",

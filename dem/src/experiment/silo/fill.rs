@@ -148,9 +148,16 @@ pub fn blown_up(world: &World, phase: &str, dt: f64) -> Result<(), DemError> {
     }
 }
 
-/// The checks before the fill: the particle count and its memory, the
-/// time step if fixed.
+/// The checks before the fill: the particle count against
+/// [`crate::config::limits::MAX_PARTICLES`], and a fixed time step
+/// (`numerics.time_step_s`) against [`contact_bound`], as the compression
+/// test checks it (`numerics.allow_unstable_time_step` lets it run).
 pub fn preflight(c: &SiloConfig, g: &Geometry) -> Result<usize, DemError> {
+    preflight::check_time_step(
+        &c.base.run,
+        contact_bound(c),
+        "of the silo's contacts (silo.youngs_modulus_pa)",
+    )?;
     let count = particle_count(c, g);
     if count as f64 > crate::config::limits::MAX_PARTICLES {
         return Err(DemError::Limit {

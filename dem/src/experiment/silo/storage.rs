@@ -16,6 +16,7 @@ use super::{measure, SiloCheckpoint, SiloObserver, Stage, StorageSummary};
 use crate::bonding::create_bonds_with_modulus;
 use crate::config::silo::SiloConfig;
 use crate::error::DemError;
+use crate::experiment::preflight;
 use crate::experiment::uct::bond_law;
 use crate::step::{step, timestep, StepWorkspace};
 use std::time::Instant;
@@ -61,6 +62,14 @@ pub fn run(
             n.spring_time_step_safety,
         ))
     };
+    // The bonds' share of the bound, as the compression test checks it.
+    if n.time_step_s > 0.0 {
+        preflight::check_time_step(
+            &c.base.run,
+            timestep::critical_bound(world, n.time_step_safety, n.spring_time_step_safety),
+            "of the silo's contacts and bonds",
+        )?;
+    }
     let p = params(c, world, dt, s.local_damping_settle);
     let mut ws = StepWorkspace::new();
     let budget = (s.storage_settle_s / dt).ceil() as u64;
